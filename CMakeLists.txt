@@ -1,0 +1,49 @@
+cmake_minimum_required(VERSION 3.21)
+
+# fracsim: dynamic failure of concrete with a lattice of Reissner beams between rigid Voronoi cells.
+# Configure with the MPI wrappers (scripts/bootstrap does): CC=mpicc CXX=mpicxx.
+project(fracsim VERSION 0.1.0 LANGUAGES C CXX)
+
+set(CMAKE_CXX_STANDARD 17)
+set(CMAKE_CXX_STANDARD_REQUIRED ON)
+# Kokkos refuses GNU extensions; this must precede find_package(Trilinos).
+set(CMAKE_CXX_EXTENSIONS OFF)
+set(CMAKE_EXPORT_COMPILE_COMMANDS ON)
+if(NOT CMAKE_BUILD_TYPE)
+  set(CMAKE_BUILD_TYPE Release CACHE STRING "Build type" FORCE)
+endif()
+
+option(FRACSIM_WERROR "Treat compiler warnings as errors" OFF)
+option(FRACSIM_BENCHMARKS "Build the benchmarks (needs libbenchmark-dev)" ON)
+
+find_package(MPI REQUIRED COMPONENTS C CXX)
+# The deprecated MPI C++ bindings are not used; skipping them silences their warnings.
+add_compile_definitions(OMPI_SKIP_MPICXX MPICH_SKIP_MPICXX)
+find_package(Trilinos REQUIRED COMPONENTS
+  Teuchos Kokkos Tpetra Thyra ThyraTpetraAdapters NOX Stratimikos Belos Amesos2 Ifpack2 MueLu Zoltan2)
+find_package(CGAL REQUIRED)
+# Trilinos was built against the OpenMPI HDF5; without this CMake mixes serial libraries in.
+set(HDF5_PREFER_PARALLEL ON)
+find_package(HDF5 REQUIRED COMPONENTS C)
+if(NOT HDF5_IS_PARALLEL)
+  message(FATAL_ERROR "fracsim needs parallel HDF5 (Debian: libhdf5-openmpi-dev)")
+endif()
+find_package(GTest REQUIRED)
+
+# Trilinos' imported targets carry no include directories; add them as SYSTEM so that the
+# project's warnings are not drowned in Trilinos' own.
+add_library(fracsim_trilinos_headers INTERFACE)
+target_include_directories(fracsim_trilinos_headers SYSTEM INTERFACE
+  ${Trilinos_INCLUDE_DIRS} ${Trilinos_TPL_INCLUDE_DIRS})
+
+add_library(fracsim_warnings INTERFACE)
+target_compile_options(fracsim_warnings INTERFACE -Wall -Wextra -Wpedantic -Wshadow
+  -Wnon-virtual-dtor -Wconversion-null $<$<BOOL:${FRACSIM_WERROR}>:-Werror>)
+
+add_subdirectory(src)
+
+enable_testing()
+add_subdirectory(tests)
+if(FRACSIM_BENCHMARKS)
+  add_subdirectory(benchmarks)
+endif()

@@ -1,0 +1,50 @@
+// Lattice generation rate (cells per second): random sequential addition of the nuclei, the
+// clipped Voronoi tessellation, and the sections and masses, for 1e4 and 1e5 cells.
+// Serial code (no Kokkos, no MPI): every rank builds the same lattice.
+
+#include "fracsim/geometry/lattice.hpp"
+#include "fracsim/geometry/tessellation.hpp"
+
+#include <benchmark/benchmark.h>
+
+#include <cmath>
+
+namespace {
+
+using namespace fracsim;
+
+/// A 2:1 rectangle holding about `cells` cells of size 2 mm.
+Box domainFor(double cells) {
+  const double cellSize = 0.002, height = cellSize * std::sqrt(cells / 2.0);
+  return {0.0, 0.0, 2.0 * height, height};
+}
+
+void VoronoiLattice(benchmark::State& state) {
+  const Box box = domainFor(static_cast<double>(state.range(0)));
+  int cells = 0;
+  for (auto _ : state) {
+    Lattice lattice = clippedVoronoi(randomNuclei(box, 0.002, 0.001, 1), box);
+    completeLattice(lattice, 0.1, 2400.0, false);
+    cells = lattice.numNodes();
+    benchmark::DoNotOptimize(lattice.linkLength.data());
+  }
+  state.SetItemsProcessed(static_cast<int64_t>(state.iterations()) * cells);
+  state.counters["cells"] = cells;
+}
+BENCHMARK(VoronoiLattice)->Arg(10000)->Arg(100000)->Unit(benchmark::kMillisecond);
+
+void NucleiOnly(benchmark::State& state) {
+  const Box box = domainFor(static_cast<double>(state.range(0)));
+  std::size_t cells = 0;
+  for (auto _ : state) {
+    auto nuclei = randomNuclei(box, 0.002, 0.001, 1);
+    cells = nuclei.size();
+    benchmark::DoNotOptimize(nuclei.data());
+  }
+  state.SetItemsProcessed(static_cast<int64_t>(state.iterations() * cells));
+}
+BENCHMARK(NucleiOnly)->Arg(10000)->Arg(100000)->Unit(benchmark::kMillisecond);
+
+} // namespace
+
+BENCHMARK_MAIN();

@@ -1,0 +1,38 @@
+#pragma once
+// Where a lattice comes from: one GeometrySource per value of Geometry/Type, registered by name.
+
+#include "fracsim/geometry/lattice.hpp"
+
+#include <Teuchos_ParameterList.hpp>
+
+#include <string>
+
+namespace fracsim {
+
+/// Builds the lattice for one value of Geometry/Type from that type's sublist.
+class GeometrySource {
+public:
+  virtual ~GeometrySource() = default;
+
+  /// The sublist Geometry/<Type> this source reads: defaults, validators, documentation.
+  virtual Teuchos::ParameterList validParameters() const = 0;
+
+  /// Nuclei, polygons and facets from a validated sublist (the sections and masses are filled
+  /// afterwards). `path` names the sublist in messages; relative file names resolve against
+  /// `deckDirectory`. Throws InputError on inconsistent parameters or files.
+  virtual Lattice build(const Teuchos::ParameterList& parameters, const std::string& path,
+                        const std::string& deckDirectory) const = 0;
+
+  /// Whether the source gives masses and inertias itself (File) instead of from the density.
+  virtual bool givesMasses() const { return false; }
+};
+
+/// The valid Geometry list: Type, Thickness and one sublist per registered source.
+Teuchos::ParameterList geometryValidParameters();
+
+/// The complete lattice of a validated Geometry list (`path` is its name in messages), with
+/// sections from the thickness and masses from `density` [kg/m^3] unless the source gives them.
+Lattice buildLattice(const Teuchos::ParameterList& geometry, const std::string& path,
+                     double density, const std::string& deckDirectory);
+
+} // namespace fracsim

@@ -1,0 +1,87 @@
+#pragma once
+// The discrete model's geometry: rigid cells, one node at each nucleus, and the beam links
+// between neighbouring cells (MODEL.md section 1). Plain data, no Trilinos, no CGAL.
+
+#include <cstdint>
+#include <vector>
+
+namespace fracsim {
+
+/// A point or a vector of the plane, in metres.
+struct Point2 {
+  double x = 0.0;
+  double y = 0.0;
+};
+
+/// An axis-aligned rectangle [xmin, xmax] x [ymin, ymax], in metres.
+struct Box {
+  double xmin = 0.0;
+  double ymin = 0.0;
+  double xmax = 0.0;
+  double ymax = 0.0;
+
+  /// Width times height, in m^2.
+  double area() const { return (xmax - xmin) * (ymax - ymin); }
+  /// Whether p lies in the closed box.
+  bool contains(const Point2& p) const {
+    return p.x >= xmin && p.x <= xmax && p.y >= ymin && p.y <= ymax;
+  }
+};
+
+/// Cells and links as structures of arrays, so that kernels can view each field contiguously.
+/// Node ids run 0..numNodes()-1, link ids 0..numLinks()-1; every rank holds the whole lattice.
+struct Lattice {
+  double thickness = 0.0; ///< out-of-plane thickness t [m]
+
+  // One entry per node (= cell).
+  std::vector<Point2> nucleus;       ///< reference position of the node [m]
+  std::vector<double> cellArea;      ///< cell area [m^2]; 0 when the geometry gives no polygons
+  std::vector<double> polarMoment;   ///< integral of r^2 dA about the nucleus [m^4]
+  std::vector<double> mass;          ///< m = rho t A_cell [kg]
+  std::vector<double> rotaryInertia; ///< J = rho t integral r^2 dA about the nucleus [kg m^2]
+
+  /// Cell polygons, counter-clockwise, in compressed rows: cell c owns
+  /// polygonVertex[polygonOffset[c] .. polygonOffset[c+1]). Empty for File geometry.
+  std::vector<std::int64_t> polygonOffset;
+  std::vector<Point2> polygonVertex;
+
+  // One entry per link, from node linkNode1 to node linkNode2.
+  std::vector<int> linkNode1;
+  std::vector<int> linkNode2;
+  std::vector<double> linkLength;       ///< reference length l = |X2 - X1| [m]
+  std::vector<double> facetLength;      ///< shared facet length h [m]
+  std::vector<double> linkOrientation;  ///< angle of the axis e = (X2 - X1)/l from the x axis [rad]
+  std::vector<double> linkArea;         ///< A = h t [m^2]
+  std::vector<double> linkSecondMoment; ///< I = t h^3 / 12 [m^4]
+
+  /// Per-link fracture thresholds given by File geometry; empty when drawn at random.
+  std::vector<double> criticalStrain;
+  std::vector<double> criticalRotation;
+
+  /// Number of nodes (cells).
+  int numNodes() const { return static_cast<int>(nucleus.size()); }
+  /// Number of links.
+  int numLinks() const { return static_cast<int>(linkNode1.size()); }
+  /// Whether cells carry polygons (Voronoi and Regular geometry do, File geometry does not).
+  bool hasPolygons() const { return !polygonOffset.empty(); }
+  /// Number of polygon vertices of cell c.
+  int numCellVertices(int c) const {
+    return hasPolygons() ? static_cast<int>(polygonOffset[c + 1] - polygonOffset[c]) : 0;
+  }
+};
+
+/// Fills the link lengths, orientations and sections from the nuclei, facets and thickness, and
+/// the cell masses and rotary inertias from the cell areas and polar moments (density in kg/m^3).
+/// File geometry keeps the masses it was given: pass keepMasses = true.
+void completeLattice(Lattice& lattice, double thickness, double density, bool keepMasses);
+
+/// Polygon area (counter-clockwise positive) in m^2.
+double polygonArea(const Point2* vertices, int count);
+
+/// Integral of |r - origin|^2 over the polygon, in m^4.
+double polygonPolarMoment(const Point2* vertices, int count, const Point2& origin);
+
+/// Polygon centroid (area-weighted), in m.
+Point2 polygonCentroid(const Point2* vertices, int count);
+
+} // namespace fracsim

@@ -1,0 +1,37 @@
+#pragma once
+// Point sets and their clipped Voronoi tessellation. The CGAL implementation stays in
+// src/geometry/voronoi_tessellation.cpp; callers see plain data only.
+
+#include "fracsim/geometry/lattice.hpp"
+
+#include <cstdint>
+#include <vector>
+
+namespace fracsim {
+
+/// Cells of the Voronoi diagram of `nuclei` clipped to `domain`, and the links between cells that
+/// share a facet longer than a round-off tolerance. Fills nucleus, polygons, cellArea, polarMoment,
+/// linkNode1/2 (node1 < node2) and facetLength; completeLattice() fills the rest.
+/// Throws std::invalid_argument when the nuclei are empty, outside the domain or coincident.
+Lattice clippedVoronoi(const std::vector<Point2>& nuclei, const Box& domain);
+
+/// Random sequential addition of round(area / cellSize^2) nuclei in `domain`, no two closer than
+/// minDistance, reproducible from `seed` on every platform (mt19937_64 and a fixed conversion).
+/// Throws std::runtime_error when the nuclei cannot be placed (minDistance too large).
+std::vector<Point2> randomNuclei(const Box& domain, double cellSize, double minDistance,
+                                 std::uint64_t seed);
+
+/// Moves each nucleus to the centroid of its clipped Voronoi cell, `iterations` times (Lloyd).
+std::vector<Point2> lloydRelaxation(std::vector<Point2> nuclei, const Box& domain, int iterations);
+
+/// Nodes of a square lattice of pitch `spacing` whose cells tile `domain` exactly: nodes at the
+/// centres of round(W/s) x round(H/s) squares. Throws std::invalid_argument when the spacing
+/// does not divide the domain.
+std::vector<Point2> squareLatticeNodes(const Box& domain, double spacing);
+
+/// Nodes of a triangular lattice of pitch `spacing`: rows s sqrt(3)/2 apart, centred vertically;
+/// even rows hold round(W/s) nodes from xmin + s/2, odd rows one fewer, shifted by s/2.
+/// Throws std::invalid_argument when the spacing does not divide the width or exceeds the height.
+std::vector<Point2> triangularLatticeNodes(const Box& domain, double spacing);
+
+} // namespace fracsim

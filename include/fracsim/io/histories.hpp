@@ -1,0 +1,67 @@
+#pragma once
+// The CSV outputs of INPUT.md: energy.csv, tracked.csv and links.csv. Their columns are part
+// of the contract. Only the rank given `active = true` writes (rank 0 by convention).
+
+#include "fracsim/geometry/lattice.hpp"
+
+#include <fstream>
+#include <string>
+#include <vector>
+
+namespace fracsim {
+
+/// A CSV file written row by row and flushed after each row, so that a crash loses no row.
+class CsvFile {
+public:
+  /// Opens `path` and writes `header`; nothing happens on an inactive rank.
+  CsvFile(const std::string& path, const std::string& header, bool active);
+  /// Appends a row of numbers written with 17 significant digits.
+  void row(const std::vector<double>& values);
+
+private:
+  std::ofstream out_;
+  bool active_;
+};
+
+/// The energy terms of one output step [J] (MODEL.md section 5).
+struct EnergyTerms {
+  double kinetic = 0.0;
+  double stored = 0.0;
+  double contact = 0.0;
+  double externalWork = 0.0; ///< integrated power of loads and prescribed motions
+  double damping = 0.0;      ///< dissipated by Rayleigh damping
+  double fracture = 0.0;     ///< stored in links when they broke
+  double numerical = 0.0;    ///< dissipated by the integrator itself
+};
+
+/// energy.csv: time,kinetic,stored,contact,external_work,damping,fracture,numerical,balance_error.
+class EnergyHistory {
+public:
+  EnergyHistory(const std::string& path, bool active);
+  /// Appends a row; the balance error is what no term explains:
+  /// kinetic + stored + contact + damping + fracture + numerical - external_work - E0,
+  /// with E0 the kinetic + stored + contact energy of the first row.
+  void write(double time, const EnergyTerms& terms);
+
+private:
+  CsvFile file_;
+  bool first_ = true;
+  double initialEnergy_ = 0.0;
+};
+
+/// tracked.csv: time,node,u,v,psi, one row per tracked node per output step.
+class TrackedHistory {
+public:
+  TrackedHistory(const std::string& path, bool active);
+  /// Appends the row of one node.
+  void write(double time, int node, double u, double v, double psi);
+
+private:
+  CsvFile file_;
+};
+
+/// links.csv at the end of a run: i,j,broken,break_time ("nan" for links that did not break).
+void writeLinkStates(const std::string& path, const Lattice& lattice,
+                     const std::vector<int>& broken, const std::vector<double>& breakTime);
+
+} // namespace fracsim

@@ -1,0 +1,29 @@
+#pragma once
+// The Output list: where results go, how often, and which nodes are tracked.
+
+#include "fracsim/geometry/lattice.hpp"
+
+#include <Teuchos_ParameterList.hpp>
+
+#include <string>
+#include <vector>
+
+namespace fracsim {
+
+/// What a run writes and when.
+struct OutputSettings {
+  std::string directory;             ///< results folder, relative to the working directory
+  int interval = 100;                ///< steps between field outputs
+  std::vector<int> trackedNodes;     ///< node ids written to tracked.csv
+  std::vector<double> snapshotTimes; ///< times of crack-pattern pictures [s]
+};
+
+/// The valid Output list.
+Teuchos::ParameterList outputValidParameters();
+
+/// The settings of a validated Output list; InputError naming `path` when a tracked node does
+/// not exist in `lattice`.
+OutputSettings readOutputSettings(const Teuchos::ParameterList& list, const Lattice& lattice,
+                                  const std::string& path);
+
+} // namespace fracsim

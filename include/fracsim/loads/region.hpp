@@ -1,0 +1,31 @@
+#pragma once
+// Selections of cells for boundary conditions, loads and initial conditions (MODEL.md section 6).
+
+#include "fracsim/geometry/lattice.hpp"
+
+#include <Teuchos_ParameterList.hpp>
+
+#include <string>
+#include <vector>
+
+namespace fracsim {
+
+/// A set of cells given by a box (cells whose nucleus lies in it) or by node ids.
+struct Region {
+  bool byBox = true;
+  Box box;
+  std::vector<int> nodeIds;
+};
+
+/// Declares "Region" and "Node IDs" (give exactly one) in a condition's valid list.
+void declareRegionParameters(Teuchos::ParameterList& list);
+
+/// The region of a validated condition list; InputError (naming `path`) unless exactly one of
+/// "Region" and "Node IDs" is given.
+Region readRegion(const Teuchos::ParameterList& list, const std::string& path);
+
+/// The sorted ids of the lattice's nodes in the region. InputError naming `path` when a node id
+/// does not exist or when the region selects no cell.
+std::vector<int> selectNodes(const Region& region, const Lattice& lattice, const std::string& path);
+
+} // namespace fracsim

@@ -1,0 +1,22 @@
+#pragma once
+// Parameters of the penalty contact between unlinked cells (MODEL.md section 4). The contact
+// law itself lands with the contact issue.
+
+#include <Teuchos_ParameterList.hpp>
+
+namespace fracsim {
+
+/// Contact settings, in SI units.
+struct ContactParameters {
+  bool enabled = true;
+  double penaltyStiffness = 0.0;    ///< k_p [N/m^3]: normal force = k_p * overlap area * t
+  double frictionCoefficient = 0.0; ///< Coulomb mu [-]
+};
+
+/// The valid Contact list.
+Teuchos::ParameterList contactValidParameters();
+
+/// The contact settings of a validated Contact list.
+ContactParameters readContactParameters(const Teuchos::ParameterList& list);
+
+} // namespace fracsim

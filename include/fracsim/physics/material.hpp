@@ -1,0 +1,22 @@
+#pragma once
+// Elastic constants of the links and density of the cells (MODEL.md section 1).
+
+#include <Teuchos_ParameterList.hpp>
+
+namespace fracsim {
+
+/// The material every link and cell is made of, in SI units.
+struct Material {
+  double youngsModulus = 0.0;   ///< E [Pa]
+  double shearModulus = 0.0;    ///< G [Pa]
+  double density = 0.0;         ///< rho [kg/m^3]
+  double shearCorrection = 1.0; ///< kappa: shear area A_s = kappa A
+};
+
+/// The valid Material list.
+Teuchos::ParameterList materialValidParameters();
+
+/// The material of a validated Material list.
+Material readMaterial(const Teuchos::ParameterList& list);
+
+} // namespace fracsim

@@ -1,0 +1,38 @@
+# The model library (shared, so that every registered model's static registrar runs) and the
+# fracsim program.
+add_library(fracsim_core SHARED
+  app/simulation.cpp
+  geometry/file_source.cpp
+  geometry/geometry_source.cpp
+  geometry/lattice.cpp
+  geometry/lattice_file.cpp
+  geometry/point_sets.cpp
+  geometry/regular_source.cpp
+  geometry/voronoi_source.cpp
+  geometry/voronoi_tessellation.cpp
+  io/field_writer.cpp
+  io/histories.cpp
+  io/input_deck.cpp
+  io/output_directory.cpp
+  io/output_settings.cpp
+  io/parameters.cpp
+  loads/conditions.cpp
+  loads/region.cpp
+  loads/time_function.cpp
+  parallel/partition.cpp
+  physics/contact.cpp
+  physics/fracture.cpp
+  physics/material.cpp
+  time/integrator_parameters.cpp
+)
+target_include_directories(fracsim_core PUBLIC ${PROJECT_SOURCE_DIR}/include)
+target_link_libraries(fracsim_core
+  PUBLIC fracsim_trilinos_headers trilinos_teuchosparameterlist trilinos_teuchoscore
+         MPI::MPI_CXX
+  PRIVATE fracsim_warnings HDF5::HDF5)
+# CGAL stays in the tessellation unit; only it gets CGAL's flags (-frounding-math).
+set_source_files_properties(geometry/voronoi_tessellation.cpp PROPERTIES COMPILE_OPTIONS "-frounding-math")
+target_link_libraries(fracsim_core PRIVATE CGAL::CGAL)
+
+add_executable(fracsim app/main.cpp)
+target_link_libraries(fracsim PRIVATE fracsim_core fracsim_warnings)

@@ -1,0 +1,69 @@
+#include "fracsim/geometry/lattice.hpp"
+
+#include <cmath>
+
+namespace fracsim {
+
+double polygonArea(const Point2* v, int n) {
+  double twiceArea = 0.0;
+  for (int k = 0; k < n; ++k) {
+    const Point2& a = v[k];
+    const Point2& b = v[(k + 1) % n];
+    twiceArea += a.x * b.y - b.x * a.y;
+  }
+  return 0.5 * twiceArea;
+}
+
+double polygonPolarMoment(const Point2* v, int n, const Point2& origin) {
+  // Green's theorem on the triangles (origin, a, b): exact for any simple polygon.
+  double sum = 0.0;
+  for (int k = 0; k < n; ++k) {
+    const double ax = v[k].x - origin.x, ay = v[k].y - origin.y;
+    const double bx = v[(k + 1) % n].x - origin.x, by = v[(k + 1) % n].y - origin.y;
+    const double cross = ax * by - bx * ay;
+    sum += cross * (ax * ax + ax * bx + bx * bx + ay * ay + ay * by + by * by);
+  }
+  return sum / 12.0;
+}
+
+Point2 polygonCentroid(const Point2* v, int n) {
+  double twiceArea = 0.0, cx = 0.0, cy = 0.0;
+  for (int k = 0; k < n; ++k) {
+    const Point2& a = v[k];
+    const Point2& b = v[(k + 1) % n];
+    const double cross = a.x * b.y - b.x * a.y;
+    twiceArea += cross;
+    cx += (a.x + b.x) * cross;
+    cy += (a.y + b.y) * cross;
+  }
+  return {cx / (3.0 * twiceArea), cy / (3.0 * twiceArea)};
+}
+
+void completeLattice(Lattice& lattice, double thickness, double density, bool keepMasses) {
+  lattice.thickness = thickness;
+  const int numLinks = lattice.numLinks();
+  lattice.linkLength.resize(numLinks);
+  lattice.linkOrientation.resize(numLinks);
+  lattice.linkArea.resize(numLinks);
+  lattice.linkSecondMoment.resize(numLinks);
+  for (int k = 0; k < numLinks; ++k) {
+    const Point2& p1 = lattice.nucleus[lattice.linkNode1[k]];
+    const Point2& p2 = lattice.nucleus[lattice.linkNode2[k]];
+    const double h = lattice.facetLength[k];
+    lattice.linkLength[k] = std::hypot(p2.x - p1.x, p2.y - p1.y);
+    lattice.linkOrientation[k] = std::atan2(p2.y - p1.y, p2.x - p1.x);
+    lattice.linkArea[k] = h * thickness;
+    lattice.linkSecondMoment[k] = thickness * h * h * h / 12.0;
+  }
+  if (keepMasses)
+    return;
+  const int numNodes = lattice.numNodes();
+  lattice.mass.resize(numNodes);
+  lattice.rotaryInertia.resize(numNodes);
+  for (int c = 0; c < numNodes; ++c) {
+    lattice.mass[c] = density * thickness * lattice.cellArea[c];
+    lattice.rotaryInertia[c] = density * thickness * lattice.polarMoment[c];
+  }
+}
+
+} // namespace fracsim

@@ -1,0 +1,177 @@
+// The only translation unit that sees CGAL: Delaunay neighbours of the nuclei, then each cell
+// as the domain rectangle clipped by the bisector half-planes of its Delaunay neighbours.
+
+#include "fracsim/geometry/tessellation.hpp"
+
+#include <CGAL/Delaunay_triangulation_2.h>
+#include <CGAL/Exact_predicates_inexact_constructions_kernel.h>
+#include <CGAL/Triangulation_vertex_base_with_info_2.h>
+
+#include <algorithm>
+#include <cmath>
+#include <stdexcept>
+#include <string>
+#include <utility>
+
+namespace fracsim {
+
+namespace {
+
+using Kernel = CGAL::Exact_predicates_inexact_constructions_kernel;
+using VertexBase = CGAL::Triangulation_vertex_base_with_info_2<int, Kernel>;
+using DataStructure =
+    CGAL::Triangulation_data_structure_2<VertexBase, CGAL::Triangulation_face_base_2<Kernel>>;
+using Delaunay = CGAL::Delaunay_triangulation_2<Kernel, DataStructure>;
+
+/// Label of a polygon edge that lies on the domain boundary rather than on a bisector.
+constexpr int kDomainEdge = -1;
+
+/// A convex polygon whose edge k runs from vertex k to vertex k+1 and was cut by constraint
+/// label[k] (a neighbour's node id, or kDomainEdge).
+struct LabelledPolygon {
+  std::vector<Point2> vertex;
+  std::vector<int> label;
+};
+
+/// Keeps the part of `poly` where (p - mid).normal <= tolerance, labelling the new edge `cutter`.
+LabelledPolygon clip(const LabelledPolygon& poly, const Point2& mid, const Point2& normal,
+                     double tolerance, int cutter) {
+  LabelledPolygon out;
+  const std::size_t n = poly.vertex.size();
+  out.vertex.reserve(n + 1);
+  out.label.reserve(n + 1);
+  auto side = [&](const Point2& p) { return (p.x - mid.x) * normal.x + (p.y - mid.y) * normal.y; };
+  for (std::size_t k = 0; k < n; ++k) {
+    const Point2& a = poly.vertex[k];
+    const Point2& b = poly.vertex[(k + 1) % n];
+    const double sa = side(a), sb = side(b);
+    const bool aIn = sa <= tolerance, bIn = sb <= tolerance;
+    if (aIn) {
+      out.vertex.push_back(a);
+      out.label.push_back(poly.label[k]);
+    }
+    if (aIn != bIn) {
+      const double t = sa / (sa - sb);
+      const Point2 crossing{a.x + t * (b.x - a.x), a.y + t * (b.y - a.y)};
+      out.vertex.push_back(crossing);
+      // Leaving: the new edge runs along the cut. Entering: the rest of the old edge.
+      out.label.push_back(aIn ? cutter : poly.label[k]);
+    }
+  }
+  return out;
+}
+
+/// Drops vertices closer than `tolerance` to their successor (the zero-length edges that
+/// degenerate configurations, such as four cocircular nuclei, leave behind).
+void dropTinyEdges(LabelledPolygon& poly, double tolerance) {
+  for (std::size_t k = 0; k < poly.vertex.size() && poly.vertex.size() > 3;) {
+    const Point2& a = poly.vertex[k];
+    const Point2& b = poly.vertex[(k + 1) % poly.vertex.size()];
+    if (std::hypot(b.x - a.x, b.y - a.y) < tolerance) {
+      poly.vertex.erase(poly.vertex.begin() + static_cast<long>(k));
+      poly.label.erase(poly.label.begin() + static_cast<long>(k));
+    } else {
+      ++k;
+    }
+  }
+}
+
+} // namespace
+
+Lattice clippedVoronoi(const std::vector<Point2>& nuclei, const Box& domain) {
+  const int n = static_cast<int>(nuclei.size());
+  if (n == 0)
+    throw std::invalid_argument("no nuclei to tessellate");
+  for (int i = 0; i < n; ++i)
+    if (!domain.contains(nuclei[i]))
+      throw std::invalid_argument("nucleus " + std::to_string(i) + " lies outside the domain");
+
+  std::vector<std::pair<Kernel::Point_2, int>> points;
+  points.reserve(static_cast<std::size_t>(n));
+  for (int i = 0; i < n; ++i)
+    points.emplace_back(Kernel::Point_2(nuclei[i].x, nuclei[i].y), i);
+  Delaunay delaunay;
+  delaunay.insert(points.begin(), points.end());
+  if (static_cast<int>(delaunay.number_of_vertices()) != n)
+    throw std::invalid_argument("two nuclei coincide");
+
+  std::vector<std::vector<int>> neighbours(static_cast<std::size_t>(n));
+  for (auto edge = delaunay.finite_edges_begin(); edge != delaunay.finite_edges_end(); ++edge) {
+    const int a = edge->first->vertex(Delaunay::cw(edge->second))->info();
+    const int b = edge->first->vertex(Delaunay::ccw(edge->second))->info();
+    neighbours[a].push_back(b);
+    neighbours[b].push_back(a);
+  }
+  // CGAL's insertion order is randomised; clipping in id order makes the cells bitwise
+  // reproducible from the nuclei alone.
+  for (auto& list : neighbours)
+    std::sort(list.begin(), list.end());
+
+  // Tolerances relative to the domain size: far below any physical facet, far above round-off.
+  const double scale = std::max(domain.xmax - domain.xmin, domain.ymax - domain.ymin);
+  const double lengthTolerance = 1e-10 * scale;
+
+  Lattice lattice;
+  lattice.nucleus = nuclei;
+  lattice.cellArea.resize(n);
+  lattice.polarMoment.resize(n);
+  lattice.polygonOffset.assign(1, 0);
+  // facet[i] holds (neighbour, length of the edges of cell i cut by that neighbour).
+  std::vector<std::vector<std::pair<int, double>>> facet(static_cast<std::size_t>(n));
+  for (int i = 0; i < n; ++i) {
+    LabelledPolygon cell;
+    cell.vertex = {{domain.xmin, domain.ymin},
+                   {domain.xmax, domain.ymin},
+                   {domain.xmax, domain.ymax},
+                   {domain.xmin, domain.ymax}};
+    cell.label.assign(4, kDomainEdge);
+    for (int j : neighbours[i]) {
+      const Point2 mid{0.5 * (nuclei[i].x + nuclei[j].x), 0.5 * (nuclei[i].y + nuclei[j].y)};
+      const Point2 normal{nuclei[j].x - nuclei[i].x, nuclei[j].y - nuclei[i].y};
+      const double planeTolerance = lengthTolerance * std::hypot(normal.x, normal.y);
+      cell = clip(cell, mid, normal, planeTolerance, j);
+    }
+    dropTinyEdges(cell, lengthTolerance);
+    const int count = static_cast<int>(cell.vertex.size());
+    for (int k = 0; k < count; ++k) {
+      if (cell.label[k] == kDomainEdge)
+        continue;
+      const Point2& a = cell.vertex[k];
+      const Point2& b = cell.vertex[(k + 1) % count];
+      const double length = std::hypot(b.x - a.x, b.y - a.y);
+      auto& list = facet[i];
+      auto it = std::find_if(list.begin(), list.end(),
+                             [&](const auto& entry) { return entry.first == cell.label[k]; });
+      if (it == list.end())
+        list.emplace_back(cell.label[k], length);
+      else
+        it->second += length;
+    }
+    lattice.cellArea[i] = polygonArea(cell.vertex.data(), count);
+    lattice.polarMoment[i] = polygonPolarMoment(cell.vertex.data(), count, nuclei[i]);
+    lattice.polygonVertex.insert(lattice.polygonVertex.end(), cell.vertex.begin(),
+                                 cell.vertex.end());
+    lattice.polygonOffset.push_back(static_cast<std::int64_t>(lattice.polygonVertex.size()));
+  }
+
+  // A link where both cells see the facet; its length is the mean of the two (they agree to
+  // round-off, which the tests check).
+  for (auto& list : facet)
+    std::sort(list.begin(), list.end());
+  for (int i = 0; i < n; ++i) {
+    for (const auto& [j, length] : facet[i]) {
+      if (j < i)
+        continue;
+      const auto& other = facet[j];
+      auto it = std::lower_bound(other.begin(), other.end(), std::make_pair(i, -1.0));
+      if (it == other.end() || it->first != i)
+        continue;
+      lattice.linkNode1.push_back(i);
+      lattice.linkNode2.push_back(j);
+      lattice.facetLength.push_back(0.5 * (length + it->second));
+    }
+  }
+  return lattice;
+}
+
+} // namespace fracsim

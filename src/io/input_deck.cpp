@@ -1,0 +1,60 @@
+#include "fracsim/io/input_deck.hpp"
+
+#include "fracsim/geometry/geometry_source.hpp"
+#include "fracsim/input_error.hpp"
+#include "fracsim/io/output_settings.hpp"
+#include "fracsim/io/parameters.hpp"
+#include "fracsim/loads/conditions.hpp"
+#include "fracsim/physics/contact.hpp"
+#include "fracsim/physics/fracture.hpp"
+#include "fracsim/physics/material.hpp"
+#include "fracsim/time/integrator_parameters.hpp"
+
+#include <Teuchos_XMLParameterListHelpers.hpp>
+
+#include <cstdio>
+#include <filesystem>
+#include <fstream>
+
+namespace fracsim {
+
+Teuchos::RCP<Teuchos::ParameterList> fracsimValidParameters() {
+  auto valid = Teuchos::rcp(new Teuchos::ParameterList(kDeckRoot));
+  valid->set("Geometry", geometryValidParameters());
+  valid->set("Material", materialValidParameters());
+  valid->set("Fracture", fractureValidParameters());
+  valid->set("Contact", contactValidParameters());
+  valid->set("Boundary Conditions", boundaryConditionsValidParameters());
+  valid->set("Loads", loadsValidParameters());
+  valid->set("Initial Conditions", initialConditionsValidParameters());
+  valid->set("Time Integrator", timeIntegratorValidParameters());
+  valid->set("Output", outputValidParameters());
+  return valid;
+}
+
+Teuchos::RCP<Teuchos::ParameterList> readDeckFile(const std::string& path) {
+  std::ifstream probe(path);
+  if (!probe)
+    throw InputError("cannot read the deck '" + path + "'");
+  probe.close();
+  try {
+    return Teuchos::getParametersFromXmlFile(path);
+  } catch (const std::exception& e) {
+    // Teuchos' parser messages carry the line; keep them, prefixed by the file.
+    throw InputError("the deck '" + path + "' is not a valid XML parameter list: " + e.what());
+  }
+}
+
+void validateDeck(Teuchos::ParameterList& deck) {
+  const auto valid = fracsimValidParameters();
+  validateParameters(deck, *valid, kDeckRoot);
+  fillDefaults(deck, *valid);
+}
+
+void writeDeckFile(const Teuchos::ParameterList& deck, const std::string& path) {
+  const std::string temporary = path + ".tmp";
+  Teuchos::writeParameterListToXmlFile(deck, temporary);
+  std::filesystem::rename(temporary, path);
+}
+
+} // namespace fracsim

@@ -1,0 +1,37 @@
+#include "fracsim/io/output_settings.hpp"
+
+#include "fracsim/input_error.hpp"
+#include "fracsim/io/parameters.hpp"
+
+namespace fracsim {
+
+Teuchos::ParameterList outputValidParameters() {
+  Teuchos::ParameterList list("Output");
+  list.set("Directory", std::string("results"),
+           "Results folder, relative to the working directory; a run writes into the "
+           "sibling folder DIRECTORY.running and replaces DIRECTORY by it only when it succeeds");
+  declareInt(list, "Interval", 100, "Steps between two field outputs (and energy/tracked rows)",
+             closed(1, 2.0e9));
+  declareIntArray(list, "Tracked Nodes", {},
+                  "Node ids whose displacements go to tracked.csv at every output step",
+                  nonNegative());
+  declareDoubleArray(list, "Snapshot Times", {}, "Times of the crack-pattern pictures [s]",
+                     nonNegative(), 0, ArrayShape::Increasing);
+  return list;
+}
+
+OutputSettings readOutputSettings(const Teuchos::ParameterList& list, const Lattice& lattice,
+                                  const std::string& path) {
+  OutputSettings settings{list.get<std::string>("Directory"), list.get<int>("Interval"),
+                          intArray(list, "Tracked Nodes"), doubleArray(list, "Snapshot Times")};
+  if (settings.directory.empty())
+    throw InputError(path + "/Directory: must not be empty");
+  for (int node : settings.trackedNodes)
+    if (node >= lattice.numNodes())
+      throw InputError(path + "/Tracked Nodes: node " + std::to_string(node) +
+                       " does not exist (ids run 0.." + std::to_string(lattice.numNodes() - 1) +
+                       ")");
+  return settings;
+}
+
+} // namespace fracsim

@@ -1,0 +1,128 @@
+#include "fracsim/loads/conditions.hpp"
+
+#include "fracsim/input_error.hpp"
+#include "fracsim/io/parameters.hpp"
+#include "fracsim/loads/region.hpp"
+
+#include <sstream>
+
+namespace fracsim {
+
+namespace {
+
+/// A sublist of "Time Function" parameters, or the constant 1 when the list has none.
+TimeFunction readOptionalTimeFunction(const Teuchos::ParameterList& list, const std::string& path) {
+  if (!list.isSublist("Time Function"))
+    return TimeFunction();
+  return TimeFunction::fromParameters(list.sublist("Time Function"), path + "/Time Function");
+}
+
+std::array<double, 3> triple(const Teuchos::ParameterList& list, const std::string& name) {
+  const auto values = doubleArray(list, name);
+  return {values[0], values[1], values[2]};
+}
+
+} // namespace
+
+std::array<bool, 3> parseDofs(const std::string& text, const std::string& path) {
+  std::array<bool, 3> dofs{false, false, false};
+  std::istringstream words(text);
+  std::string word;
+  bool any = false;
+  while (words >> word) {
+    const int index = word == "u" ? 0 : word == "v" ? 1 : word == "psi" ? 2 : -1;
+    if (index < 0)
+      throw InputError(path + ": unknown dof \"" + word + "\" (the dofs are u, v and psi)");
+    if (dofs[index])
+      throw InputError(path + ": dof \"" + word + "\" appears twice");
+    dofs[index] = any = true;
+  }
+  if (!any)
+    throw InputError(path + ": names no dof (write e.g. \"u v psi\")");
+  return dofs;
+}
+
+Teuchos::ParameterList boundaryConditionsValidParameters() {
+  Teuchos::ParameterList list("Boundary Conditions");
+  Teuchos::ParameterList& condition =
+      list.sublist("<condition name>", false, "One sublist per condition, any name");
+  declareRegionParameters(condition);
+  condition.set("Dofs", std::string("u v psi"),
+                "The constrained dofs, among u, v and psi, separated by spaces");
+  declareDouble(condition, "Displacement", 0.0,
+                "Prescribed value of each constrained dof, times the Time Function [m or rad]; "
+                "0 fixes them",
+                anyNumber());
+  condition.set("Time Function", TimeFunction::validParameters());
+  return list;
+}
+
+Teuchos::ParameterList loadsValidParameters() {
+  Teuchos::ParameterList list("Loads");
+  Teuchos::ParameterList& load =
+      list.sublist("<load name>", false, "One sublist per load, any name");
+  declareRegionParameters(load);
+  declareDoubleArray(load, "Total Force", {0.0, -1.0e5, 0.0},
+                     kRequired + "{fx [N], fy [N], moment [N m]} shared equally by the selected "
+                                 "nodes, times the Time Function",
+                     anyNumber(), 3);
+  load.set("Time Function", TimeFunction::validParameters());
+  return list;
+}
+
+Teuchos::ParameterList initialConditionsValidParameters() {
+  Teuchos::ParameterList list("Initial Conditions");
+  Teuchos::ParameterList& condition =
+      list.sublist("<condition name>", false, "One sublist per condition, any name");
+  declareRegionParameters(condition);
+  declareDoubleArray(condition, "Velocity", {0.0, 0.0, 0.0},
+                     kRequired + "{vx [m/s], vy [m/s], omega [rad/s]} of each selected node",
+                     anyNumber(), 3);
+  return list;
+}
+
+Conditions readConditions(const Teuchos::ParameterList& deck, const Lattice& lattice,
+                          const std::string& path) {
+  Conditions conditions;
+  auto forEachSublist = [&](const std::string& listName, auto&& read) {
+    if (!deck.isSublist(listName))
+      return;
+    const auto& list = deck.sublist(listName);
+    for (auto it = list.begin(); it != list.end(); ++it)
+      if (list.entry(it).isList())
+        read(list.name(it), list.sublist(list.name(it)),
+             path + "/" + listName + "/" + list.name(it));
+  };
+  forEachSublist(
+      "Boundary Conditions",
+      [&](const std::string& name, const Teuchos::ParameterList& item, const std::string& where) {
+        DirichletCondition condition;
+        condition.name = name;
+        condition.nodes = selectNodes(readRegion(item, where), lattice, where);
+        condition.dofs = parseDofs(item.get<std::string>("Dofs"), where + "/Dofs");
+        condition.displacement = item.get<double>("Displacement");
+        condition.function = readOptionalTimeFunction(item, where);
+        conditions.dirichlet.push_back(std::move(condition));
+      });
+  forEachSublist("Loads", [&](const std::string& name, const Teuchos::ParameterList& item,
+                              const std::string& where) {
+    NodalLoad load;
+    load.name = name;
+    load.nodes = selectNodes(readRegion(item, where), lattice, where);
+    load.totalForce = triple(item, "Total Force");
+    load.function = readOptionalTimeFunction(item, where);
+    conditions.loads.push_back(std::move(load));
+  });
+  forEachSublist(
+      "Initial Conditions",
+      [&](const std::string& name, const Teuchos::ParameterList& item, const std::string& where) {
+        InitialVelocity initial;
+        initial.name = name;
+        initial.nodes = selectNodes(readRegion(item, where), lattice, where);
+        initial.velocity = triple(item, "Velocity");
+        conditions.initialVelocities.push_back(std::move(initial));
+      });
+  return conditions;
+}
+
+} // namespace fracsim

@@ -1,0 +1,74 @@
+#include "fracsim/time/integrator_parameters.hpp"
+
+#include "fracsim/input_error.hpp"
+#include "fracsim/io/parameters.hpp"
+
+#include <sstream>
+
+namespace fracsim {
+
+std::vector<std::string> integratorTypes() {
+  return {"Central Difference", "Newmark", "HHT-alpha", "Energy Decaying", "Static"};
+}
+
+Teuchos::ParameterList timeIntegratorValidParameters() {
+  Teuchos::ParameterList list("Time Integrator");
+  declareChoice(list, "Type", "Central Difference", integratorTypes(),
+                "Central Difference (explicit), Newmark, HHT-alpha, Energy Decaying (implicit), "
+                "or Static (quasi-static load steps)");
+  declareDouble(list, "Time Step", 1.0e-7, "Time step dt [s]", positive());
+  declareDouble(list, "Final Time", 1.0e-3, "End of the simulated interval [s]", positive());
+  declareDouble(list, "Rayleigh Mass Coefficient", 0.0, "a0 of the damping C = a0 M + a1 K0 [1/s]",
+                nonNegative());
+  declareDouble(list, "Rayleigh Stiffness Coefficient", 0.0,
+                "a1 of the damping C = a0 M + a1 K0 [s]", nonNegative());
+
+  Teuchos::ParameterList& newmark = list.sublist("Newmark", false, "Newmark's scheme");
+  declareDouble(newmark, "beta", 0.25, "Newmark beta (1/4: trapezoidal rule) [-]",
+                closed(0.0, 0.5));
+  declareDouble(newmark, "gamma", 0.5, "Newmark gamma (1/2: no numerical damping) [-]",
+                closed(0.0, 1.0));
+
+  Teuchos::ParameterList& hht = list.sublist("HHT-alpha", false, "Hilber-Hughes-Taylor scheme");
+  declareDouble(hht, "alpha", -0.1,
+                "HHT alpha; beta = (1 - alpha)^2 / 4 and gamma = 1/2 - alpha follow [-]",
+                closed(-1.0 / 3.0, 0.0));
+
+  Teuchos::ParameterList& decaying =
+      list.sublist("Energy Decaying", false, "Energy-decaying scheme of MODEL.md section 5");
+  declareDouble(decaying, "alpha1", 0.05, "Dissipation of the stress (or force) average [-]",
+                nonNegative());
+  declareDouble(decaying, "alpha2", 0.05, "Dissipation of the displacement update [-]",
+                nonNegative());
+  declareChoice(decaying, "Internal Force", "Stress Averaged",
+                {"Stress Averaged", "Force Averaged"},
+                "Stress Averaged: energy decays for nonlinear beams; Force Averaged: the paper's "
+                "literal variant, for comparison");
+
+  Teuchos::ParameterList& statics = list.sublist("Static", false, "Quasi-static load stepping");
+  declareInt(statics, "Load Steps", 10,
+             "Increments from t = 0 to Final Time; loads are evaluated at these pseudo-times",
+             closed(1, 1.0e9));
+
+  list.sublist("Nonlinear Solver", false,
+               "A NOX parameter list, passed to NOX as it is (validated by NOX)");
+  list.sublist("Linear Solver", false,
+               "A Stratimikos parameter list, passed to Stratimikos as it is (validated by it)");
+  return list;
+}
+
+TimeSettings readTimeSettings(const Teuchos::ParameterList& list, const std::string& path) {
+  TimeSettings settings{list.get<std::string>("Type"), list.get<double>("Time Step"),
+                        list.get<double>("Final Time"),
+                        list.get<double>("Rayleigh Mass Coefficient"),
+                        list.get<double>("Rayleigh Stiffness Coefficient")};
+  if (settings.finalTime < settings.timeStep) {
+    std::ostringstream message;
+    message << path << "/Final Time: " << settings.finalTime << " s is below the Time Step "
+            << settings.timeStep << " s";
+    throw InputError(message.str());
+  }
+  return settings;
+}
+
+} // namespace fracsim

@@ -1,0 +1,54 @@
+# ctest suite. Unit tests use GoogleTest with an MPI-aware main; tests that make sense on several
+# ranks also run under mpiexec -n 2.
+set(FRACSIM_MPIEXEC ${MPIEXEC_EXECUTABLE} ${MPIEXEC_NUMPROC_FLAG} 2 --oversubscribe)
+# CI runs as root, which OpenMPI refuses unless told.
+set(FRACSIM_MPI_ENVIRONMENT OMPI_ALLOW_RUN_AS_ROOT=1 OMPI_ALLOW_RUN_AS_ROOT_CONFIRM=1)
+
+add_library(fracsim_test_main STATIC test_main.cpp)
+target_link_libraries(fracsim_test_main PUBLIC fracsim_core GTest::gtest MPI::MPI_CXX)
+
+# fracsim_unit_test(NAME SOURCES... [MPI]) builds one test program; MPI also runs it on 2 ranks.
+function(fracsim_unit_test name)
+  cmake_parse_arguments(ARG "MPI" "" "" ${ARGN})
+  add_executable(${name} ${ARG_UNPARSED_ARGUMENTS})
+  target_link_libraries(${name} PRIVATE fracsim_test_main fracsim_warnings HDF5::HDF5)
+  target_compile_definitions(${name} PRIVATE FRACSIM_TEST_DATA="${CMAKE_CURRENT_SOURCE_DIR}/data"
+                                             FRACSIM_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+  add_test(NAME ${name} COMMAND ${name})
+  if(ARG_MPI)
+    add_test(NAME ${name}.np2 COMMAND ${FRACSIM_MPIEXEC} $<TARGET_FILE:${name}>)
+    set_tests_properties(${name}.np2 PROPERTIES PROCESSORS 2 ENVIRONMENT "${FRACSIM_MPI_ENVIRONMENT}")
+  endif()
+endfunction()
+
+fracsim_unit_test(geometry_test geometry_test.cpp)
+fracsim_unit_test(lattice_file_test lattice_file_test.cpp)
+fracsim_unit_test(input_test input_test.cpp)
+fracsim_unit_test(output_test output_test.cpp MPI)
+
+# The program itself, as users run it: exit codes, messages, and an untouched results folder.
+add_test(NAME cli_bad_decks
+         COMMAND ${CMAKE_COMMAND} -DFRACSIM=$<TARGET_FILE:fracsim>
+                 -DDATA=${CMAKE_CURRENT_SOURCE_DIR}/data -DWORK=${CMAKE_CURRENT_BINARY_DIR}/cli
+                 -P ${CMAKE_CURRENT_SOURCE_DIR}/cli_bad_decks.cmake)
+add_test(NAME cli_example_decks
+         COMMAND ${CMAKE_COMMAND} -DFRACSIM=$<TARGET_FILE:fracsim>
+                 -DINPUTS=${PROJECT_SOURCE_DIR}/inputs -DWORK=${CMAKE_CURRENT_BINARY_DIR}/examples
+                 -P ${CMAKE_CURRENT_SOURCE_DIR}/cli_example_decks.cmake)
+add_test(NAME cli_two_ranks
+         COMMAND ${CMAKE_COMMAND} -DFRACSIM=$<TARGET_FILE:fracsim> -DMPIEXEC=${MPIEXEC_EXECUTABLE}
+                 -DDECK=${CMAKE_CURRENT_SOURCE_DIR}/data/small_deck.xml
+                 -DWORK=${CMAKE_CURRENT_BINARY_DIR}/two_ranks
+                 -P ${CMAKE_CURRENT_SOURCE_DIR}/cli_two_ranks.cmake)
+set_tests_properties(cli_two_ranks PROPERTIES PROCESSORS 2)
+
+# ParaView is not a build dependency; where it is installed, check that it reads our files.
+find_program(PVPYTHON pvpython)
+find_program(XVFB_RUN xvfb-run)
+if(PVPYTHON AND XVFB_RUN)
+  add_test(NAME paraview_opens_fields
+           COMMAND ${CMAKE_COMMAND} -E chdir ${CMAKE_CURRENT_BINARY_DIR}/two_ranks/np2
+                   ${XVFB_RUN} -a ${PVPYTHON} ${CMAKE_CURRENT_SOURCE_DIR}/paraview_opens_fields.py
+                   ${CMAKE_CURRENT_BINARY_DIR}/two_ranks/np2/results/small/fields.xdmf 200 546)
+  set_tests_properties(paraview_opens_fields PROPERTIES DEPENDS cli_two_ranks)
+endif()

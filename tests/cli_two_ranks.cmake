@@ -1,0 +1,26 @@
+# The program on 1 and on 2 MPI ranks writes the same CSV files and deck, and on 2 ranks a
+# fields.h5 of the same size (rows are the same numbers in the same order for block ownership).
+cmake_minimum_required(VERSION 3.21)
+file(REMOVE_RECURSE "${WORK}")
+file(MAKE_DIRECTORY "${WORK}/np1" "${WORK}/np2")
+set(ENV{OMPI_ALLOW_RUN_AS_ROOT} 1)
+set(ENV{OMPI_ALLOW_RUN_AS_ROOT_CONFIRM} 1)
+execute_process(COMMAND "${FRACSIM}" "--xml=${DECK}" WORKING_DIRECTORY "${WORK}/np1"
+                RESULT_VARIABLE one OUTPUT_VARIABLE out1 ERROR_VARIABLE err1)
+execute_process(COMMAND ${MPIEXEC} -n 2 --oversubscribe "${FRACSIM}" "--xml=${DECK}"
+                WORKING_DIRECTORY "${WORK}/np2" RESULT_VARIABLE two OUTPUT_VARIABLE out2 ERROR_VARIABLE err2)
+if(NOT one EQUAL 0 OR NOT two EQUAL 0)
+  message(FATAL_ERROR "1 rank: ${one} ${out1}${err1}\n2 ranks: ${two} ${out2}${err2}")
+endif()
+foreach(f energy.csv tracked.csv links.csv deck.xml)
+  file(SHA256 "${WORK}/np1/results/small/${f}" a)
+  file(SHA256 "${WORK}/np2/results/small/${f}" b)
+  if(NOT a STREQUAL b)
+    message(FATAL_ERROR "${f} differs between 1 and 2 ranks")
+  endif()
+endforeach()
+file(SIZE "${WORK}/np1/results/small/fields.h5" a)
+file(SIZE "${WORK}/np2/results/small/fields.h5" b)
+if(NOT a EQUAL b)
+  message(FATAL_ERROR "fields.h5 is ${a} bytes on 1 rank, ${b} on 2")
+endif()

@@ -1,0 +1,224 @@
+// Lattice generation (MODEL.md section 1): clipped Voronoi cells, regular lattices, sections.
+
+#include "fracsim/geometry/lattice.hpp"
+#include "fracsim/geometry/tessellation.hpp"
+
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <map>
+
+using namespace fracsim;
+
+namespace {
+
+const Box kDomain{0.0, 0.0, 0.1, 0.05};
+
+Lattice voronoi(std::uint64_t seed, double cellSize = 0.002, int lloyd = 0) {
+  auto nuclei = randomNuclei(kDomain, cellSize, 0.5 * cellSize, seed);
+  nuclei = lloydRelaxation(std::move(nuclei), kDomain, lloyd);
+  Lattice lattice = clippedVoronoi(nuclei, kDomain);
+  completeLattice(lattice, 0.1, 2400.0, false);
+  return lattice;
+}
+
+double distanceToBisector(const Point2& p, const Point2& a, const Point2& b) {
+  const double nx = b.x - a.x, ny = b.y - a.y, length = std::hypot(nx, ny);
+  return std::abs((p.x - 0.5 * (a.x + b.x)) * nx + (p.y - 0.5 * (a.y + b.y)) * ny) / length;
+}
+
+bool onDomainBoundary(const Point2& a, const Point2& b, const Box& box, double tol) {
+  auto onSide = [&](double pa, double pb, double side) {
+    return std::abs(pa - side) < tol && std::abs(pb - side) < tol;
+  };
+  return onSide(a.x, b.x, box.xmin) || onSide(a.x, b.x, box.xmax) || onSide(a.y, b.y, box.ymin) ||
+         onSide(a.y, b.y, box.ymax);
+}
+
+/// Length of the edges of cell `c` that lie on the bisector of nuclei c and `other`.
+double edgeLengthOnBisector(const Lattice& lattice, int c, int other, double tol) {
+  double length = 0.0;
+  const int n = lattice.numCellVertices(c);
+  const Point2* v = &lattice.polygonVertex[lattice.polygonOffset[c]];
+  for (int k = 0; k < n; ++k) {
+    const Point2& a = v[k];
+    const Point2& b = v[(k + 1) % n];
+    if (distanceToBisector(a, lattice.nucleus[c], lattice.nucleus[other]) < tol &&
+        distanceToBisector(b, lattice.nucleus[c], lattice.nucleus[other]) < tol)
+      length += std::hypot(b.x - a.x, b.y - a.y);
+  }
+  return length;
+}
+
+} // namespace
+
+TEST(Polygon, UnitSquareAreaCentroidAndPolarMoment) {
+  const Point2 square[] = {{0, 0}, {1, 0}, {1, 1}, {0, 1}};
+  EXPECT_DOUBLE_EQ(polygonArea(square, 4), 1.0);
+  const Point2 centroid = polygonCentroid(square, 4);
+  EXPECT_DOUBLE_EQ(centroid.x, 0.5);
+  EXPECT_DOUBLE_EQ(centroid.y, 0.5);
+  // About the centre (a^2 + b^2) A / 12 = 1/6; about a corner, by Steiner, 1/6 + 1/2.
+  EXPECT_NEAR(polygonPolarMoment(square, 4, {0.5, 0.5}), 1.0 / 6.0, 1e-15);
+  EXPECT_NEAR(polygonPolarMoment(square, 4, {0.0, 0.0}), 2.0 / 3.0, 1e-15);
+}
+
+TEST(Voronoi, CellAreasSumToDomainArea) {
+  for (int lloyd : {0, 3}) {
+    const Lattice lattice = voronoi(1, 0.002, lloyd);
+    ASSERT_EQ(lattice.numNodes(), 1250);
+    double total = 0.0;
+    for (double area : lattice.cellArea) {
+      EXPECT_GT(area, 0.0);
+      total += area;
+    }
+    EXPECT_NEAR(total / kDomain.area(), 1.0, 1e-12) << "Lloyd iterations " << lloyd;
+  }
+}
+
+TEST(Voronoi, EveryInteriorFacetIsSharedByExactlyTwoCells) {
+  const Lattice lattice = voronoi(7);
+  const double tol = 1e-9 * 0.1;
+  std::vector<std::vector<int>> neighbours(lattice.numNodes());
+  double linkedFacets = 0.0;
+  for (int k = 0; k < lattice.numLinks(); ++k) {
+    const int i = lattice.linkNode1[k], j = lattice.linkNode2[k];
+    ASSERT_LT(i, j);
+    neighbours[i].push_back(j);
+    neighbours[j].push_back(i);
+    const double fromI = edgeLengthOnBisector(lattice, i, j, tol);
+    const double fromJ = edgeLengthOnBisector(lattice, j, i, tol);
+    EXPECT_NEAR(fromI, lattice.facetLength[k], 1e-12 * 0.1) << "link " << k;
+    EXPECT_NEAR(fromJ, lattice.facetLength[k], 1e-12 * 0.1) << "link " << k;
+    EXPECT_GT(lattice.facetLength[k], 0.0);
+    linkedFacets += lattice.facetLength[k];
+  }
+  // Every edge of every cell is either on the domain boundary or on the bisector of a linked
+  // neighbour: the interior edges total exactly twice the facets.
+  double interiorEdges = 0.0;
+  for (int c = 0; c < lattice.numNodes(); ++c) {
+    const int n = lattice.numCellVertices(c);
+    const Point2* v = &lattice.polygonVertex[lattice.polygonOffset[c]];
+    for (int k = 0; k < n; ++k) {
+      const Point2& a = v[k];
+      const Point2& b = v[(k + 1) % n];
+      if (onDomainBoundary(a, b, kDomain, tol))
+        continue;
+      interiorEdges += std::hypot(b.x - a.x, b.y - a.y);
+      bool owned = false;
+      for (int other : neighbours[c])
+        owned = owned || (distanceToBisector(a, lattice.nucleus[c], lattice.nucleus[other]) < tol &&
+                          distanceToBisector(b, lattice.nucleus[c], lattice.nucleus[other]) < tol);
+      EXPECT_TRUE(owned) << "edge " << k << " of cell " << c << " belongs to no link";
+    }
+  }
+  EXPECT_NEAR(interiorEdges, 2.0 * linkedFacets, 1e-11 * linkedFacets);
+}
+
+TEST(Voronoi, NucleiRespectTheMinimumDistance) {
+  const double minDistance = 0.6 * 0.002;
+  const auto nuclei = randomNuclei(kDomain, 0.002, minDistance, 3);
+  ASSERT_EQ(nuclei.size(), 1250u);
+  double closest = 1.0;
+  for (std::size_t a = 0; a < nuclei.size(); ++a) {
+    EXPECT_TRUE(kDomain.contains(nuclei[a]));
+    for (std::size_t b = a + 1; b < nuclei.size(); ++b)
+      closest = std::min(closest, std::hypot(nuclei[a].x - nuclei[b].x, nuclei[a].y - nuclei[b].y));
+  }
+  EXPECT_GE(closest, minDistance);
+  EXPECT_LT(closest, 1.2 * minDistance); // the constraint is active, not vacuous
+}
+
+TEST(Voronoi, SameSeedGivesSameLatticeAndAnotherSeedAnother) {
+  const Lattice a = voronoi(11), b = voronoi(11), c = voronoi(12);
+  ASSERT_EQ(a.numNodes(), b.numNodes());
+  ASSERT_EQ(a.numLinks(), b.numLinks());
+  for (int n = 0; n < a.numNodes(); ++n) {
+    EXPECT_EQ(a.nucleus[n].x, b.nucleus[n].x);
+    EXPECT_EQ(a.nucleus[n].y, b.nucleus[n].y);
+  }
+  EXPECT_EQ(a.linkNode1, b.linkNode1);
+  EXPECT_EQ(a.linkNode2, b.linkNode2);
+  EXPECT_EQ(a.facetLength, b.facetLength);
+  int moved = 0;
+  for (int n = 0; n < std::min(a.numNodes(), c.numNodes()); ++n)
+    moved += a.nucleus[n].x != c.nucleus[n].x;
+  EXPECT_GT(moved, a.numNodes() * 9 / 10);
+}
+
+TEST(Voronoi, MassAndInertiaOfASingleRectangularCell) {
+  Lattice lattice = clippedVoronoi({{0.05, 0.025}}, kDomain);
+  completeLattice(lattice, 0.1, 2400.0, false);
+  ASSERT_EQ(lattice.numLinks(), 0);
+  const double area = 0.1 * 0.05;
+  EXPECT_NEAR(lattice.mass[0], 2400.0 * 0.1 * area, 1e-15);
+  EXPECT_NEAR(lattice.rotaryInertia[0], 2400.0 * 0.1 * area * (0.1 * 0.1 + 0.05 * 0.05) / 12.0,
+              1e-18);
+}
+
+TEST(Voronoi, RejectsNucleiOutsideTheDomainAndCoincidentNuclei) {
+  EXPECT_THROW(clippedVoronoi({{0.2, 0.0}}, kDomain), std::invalid_argument);
+  EXPECT_THROW(clippedVoronoi({{0.01, 0.01}, {0.01, 0.01}}, kDomain), std::invalid_argument);
+  EXPECT_THROW(randomNuclei(kDomain, 0.002, 0.0019, 1), std::runtime_error);
+}
+
+TEST(Regular, SquareLatticeHasExactCountsLengthsAndMasses) {
+  const double s = 0.005, t = 0.1, rho = 2400.0;
+  Lattice lattice = clippedVoronoi(squareLatticeNodes(kDomain, s), kDomain);
+  completeLattice(lattice, t, rho, false);
+  const int nx = 20, ny = 10;
+  ASSERT_EQ(lattice.numNodes(), nx * ny);
+  ASSERT_EQ(lattice.numLinks(), (nx - 1) * ny + nx * (ny - 1)); // no diagonal links
+  for (int k = 0; k < lattice.numLinks(); ++k) {
+    EXPECT_NEAR(lattice.linkLength[k], s, 1e-15);
+    EXPECT_NEAR(lattice.facetLength[k], s, 1e-14);
+    EXPECT_NEAR(lattice.linkArea[k], s * t, 1e-15);
+    EXPECT_NEAR(lattice.linkSecondMoment[k], t * s * s * s / 12.0, 1e-20);
+    const double angle = lattice.linkOrientation[k];
+    EXPECT_TRUE(std::abs(angle) < 1e-12 || std::abs(angle - M_PI / 2) < 1e-12) << angle;
+  }
+  for (int c = 0; c < lattice.numNodes(); ++c) {
+    EXPECT_NEAR(lattice.mass[c], rho * t * s * s, 1e-14);
+    EXPECT_NEAR(lattice.rotaryInertia[c], rho * t * s * s * s * s / 6.0, 1e-18);
+  }
+}
+
+TEST(Regular, TriangularLatticeHasExactCountsLengthsAndFacets) {
+  const double s = 0.005;
+  const Box box{0.0, 0.0, 0.1, 0.1};
+  Lattice lattice = clippedVoronoi(triangularLatticeNodes(box, s), box);
+  completeLattice(lattice, 0.1, 2400.0, false);
+  const int nx = 20;
+  const int ny = static_cast<int>(std::floor(0.1 / (s * std::sqrt(3.0) / 2.0))); // 23 rows
+  ASSERT_EQ(ny, 23);
+  const int even = (ny + 1) / 2, odd = ny / 2;
+  ASSERT_EQ(lattice.numNodes(), even * nx + odd * (nx - 1));
+  ASSERT_EQ(lattice.numLinks(), even * (nx - 1) + odd * (nx - 2) + (ny - 1) * 2 * (nx - 1));
+  int interior = 0;
+  for (int k = 0; k < lattice.numLinks(); ++k) {
+    EXPECT_NEAR(lattice.linkLength[k], s, 1e-15);
+    const Point2& a = lattice.nucleus[lattice.linkNode1[k]];
+    const Point2& b = lattice.nucleus[lattice.linkNode2[k]];
+    const Point2 mid{0.5 * (a.x + b.x), 0.5 * (a.y + b.y)};
+    if (mid.x > 2 * s && mid.x < 0.1 - 2 * s && mid.y > 2 * s && mid.y < 0.1 - 2 * s) {
+      EXPECT_NEAR(lattice.facetLength[k], s / std::sqrt(3.0), 1e-14);
+      ++interior;
+    }
+  }
+  EXPECT_GT(interior, lattice.numLinks() / 2);
+  double total = 0.0;
+  for (int c = 0; c < lattice.numNodes(); ++c) {
+    total += lattice.cellArea[c];
+    const Point2& p = lattice.nucleus[c];
+    if (p.x > s && p.x < 0.1 - s && p.y > s && p.y < 0.1 - s) {
+      EXPECT_NEAR(lattice.cellArea[c], std::sqrt(3.0) / 2.0 * s * s, 1e-16);
+    }
+  }
+  EXPECT_NEAR(total, 0.01, 1e-14);
+}
+
+TEST(Regular, SpacingThatDoesNotDivideTheDomainIsRejected) {
+  EXPECT_THROW(squareLatticeNodes(kDomain, 0.003), std::invalid_argument);
+  EXPECT_THROW(triangularLatticeNodes(kDomain, 0.003), std::invalid_argument);
+  EXPECT_THROW(triangularLatticeNodes({0, 0, 0.1, 0.001}, 0.01), std::invalid_argument);
+}

@@ -1,0 +1,324 @@
+// The deck contract (INPUT.md): validation messages name the full path, defaults are filled,
+// inconsistent decks fail, and a failed run leaves the output directory as it was.
+
+#include "fracsim/app/simulation.hpp"
+#include "fracsim/input_error.hpp"
+#include "fracsim/io/input_deck.hpp"
+#include "fracsim/io/parameters.hpp"
+#include "fracsim/loads/time_function.hpp"
+
+#include <Teuchos_Array.hpp>
+#include <Teuchos_XMLParameterListHelpers.hpp>
+#include <gtest/gtest.h>
+
+#include <filesystem>
+#include <fstream>
+#include <functional>
+#include <sstream>
+
+using namespace fracsim;
+using Teuchos::Array;
+using Teuchos::ParameterList;
+
+namespace {
+
+const std::string kDeck = std::string(FRACSIM_TEST_DATA) + "/small_deck.xml";
+
+Array<double> doubles(const std::vector<double>& values) {
+  return {values.begin(), values.end()};
+}
+Array<int> ints(const std::vector<int>& values) {
+  return {values.begin(), values.end()};
+}
+
+ParameterList smallDeck() {
+  return *Teuchos::getParametersFromXmlFile(kDeck);
+}
+
+/// The InputError message of setting up the small deck after `edit` ("" when it succeeds).
+std::string errorAfter(const std::function<void(ParameterList&)>& edit) {
+  ParameterList deck = smallDeck();
+  edit(deck);
+  try {
+    setUpModel(deck, FRACSIM_TEST_DATA);
+  } catch (const InputError& e) {
+    return e.what();
+  }
+  return "";
+}
+
+#define EXPECT_CONTAINS(text, part)                                                                \
+  EXPECT_NE(std::string(text).find(part), std::string::npos)                                       \
+      << "expected \"" << (part) << "\" in \"" << (text) << "\""
+
+} // namespace
+
+TEST(Deck, SmallDeckIsValidAndGetsEveryDefault) {
+  const Model model = setUpModel(smallDeck(), FRACSIM_TEST_DATA);
+  EXPECT_EQ(model.lattice.numNodes(), 200);
+  EXPECT_EQ(model.deck.sublist("Material").get<double>("Shear Correction"), 1.0);
+  EXPECT_EQ(model.deck.sublist("Fracture").get<double>("Critical Strain Mean"), 1.0e-4);
+  EXPECT_EQ(model.deck.sublist("Time Integrator").sublist("HHT-alpha").get<double>("alpha"), -0.1);
+  EXPECT_EQ(
+      model.deck.sublist("Loads").sublist("pull").sublist("Time Function").get<double>("Scale"),
+      1.0);
+  EXPECT_FALSE(model.deck.sublist("Loads").sublist("pull").isParameter("Region"));
+  ASSERT_EQ(model.conditions.dirichlet.size(), 1u);
+  EXPECT_EQ(model.conditions.loads.front().nodes, (std::vector<int>{5, 6}));
+  EXPECT_EQ(model.output.trackedNodes, (std::vector<int>{1, 12}));
+  // The filled deck validates again as it is (what deck.xml holds is a valid deck).
+  ParameterList again = model.deck;
+  EXPECT_NO_THROW(validateDeck(again));
+}
+
+TEST(Deck, UnknownParameterNamesPathAndClosestName) {
+  const std::string message =
+      errorAfter([](ParameterList& d) { d.sublist("Material").set("Youngs Modulus", 3.0e10); });
+  EXPECT_CONTAINS(message, "fracsim/Material/Youngs Modulus: unknown parameter");
+  EXPECT_CONTAINS(message, "did you mean \"Young's Modulus\"");
+  const std::string list = errorAfter([](ParameterList& d) { d.sublist("Geometri"); });
+  EXPECT_CONTAINS(list, "fracsim/Geometri: unknown parameter");
+  EXPECT_CONTAINS(list, "\"Geometry\"");
+  const std::string far = errorAfter([](ParameterList& d) { d.sublist("Output").set("zzz", 1); });
+  EXPECT_CONTAINS(far, "valid names in fracsim/Output: \"Directory\"");
+}
+
+TEST(Deck, WrongTypeNamesPathAndExpectedType) {
+  const std::string message = errorAfter(
+      [](ParameterList& d) { d.sublist("Material").set("Density", std::string("heavy")); });
+  EXPECT_CONTAINS(message, "fracsim/Material/Density: has type string, expected type=\"double\"");
+  const std::string asInt =
+      errorAfter([](ParameterList& d) { d.sublist("Output").set("Interval", 10.0); });
+  EXPECT_CONTAINS(asInt, "fracsim/Output/Interval: has type double, expected type=\"int\"");
+  const std::string list = errorAfter([](ParameterList& d) { d.set("Material", 1.0); });
+  EXPECT_CONTAINS(list, "fracsim/Material: must be a sublist");
+}
+
+TEST(Deck, OutOfRangeValuesNamePathAndRange) {
+  EXPECT_CONTAINS(
+      errorAfter([](ParameterList& d) { d.sublist("Material").set("Young's Modulus", -3.0e10); }),
+      "fracsim/Material/Young's Modulus: must be > 0, got -3e+10");
+  EXPECT_CONTAINS(errorAfter([](ParameterList& d) { d.sublist("Geometry").set("Thickness", 0.0); }),
+                  "fracsim/Geometry/Thickness: must be > 0, got 0");
+  EXPECT_CONTAINS(
+      errorAfter([](ParameterList& d) {
+        d.sublist("Geometry").sublist("Voronoi").set("Domain", doubles({0.1, 0.0, 0.1, 0.1}));
+      }),
+      "fracsim/Geometry/Voronoi/Domain: a box {xmin, ymin, xmax, ymax} needs xmax > xmin");
+  EXPECT_CONTAINS(errorAfter([](ParameterList& d) {
+                    d.sublist("Geometry").sublist("Voronoi").set("Domain", doubles({0.0, 0.1}));
+                  }),
+                  "fracsim/Geometry/Voronoi/Domain: must have 4 entries, got 2");
+  EXPECT_CONTAINS(errorAfter([](ParameterList& d) {
+                    d.sublist("Time Integrator").sublist("HHT-alpha").set("alpha", -0.5);
+                  }),
+                  "fracsim/Time Integrator/HHT-alpha/alpha: must be in [-0.333333, 0], got -0.5");
+  EXPECT_CONTAINS(errorAfter([](ParameterList& d) {
+                    d.sublist("Geometry").set("Type", std::string("Voronoy"));
+                  }),
+                  "fracsim/Geometry/Type: \"Voronoy\" is not one of \"File\", \"Regular\", "
+                  "\"Voronoi\"; did you mean \"Voronoi\"?");
+  EXPECT_CONTAINS(errorAfter([](ParameterList& d) { d.sublist("Output").set("Interval", 0); }),
+                  "fracsim/Output/Interval: must be in [1, 2e+09], got 0");
+}
+
+TEST(Deck, InconsistentDecksNameThePath) {
+  EXPECT_CONTAINS(errorAfter([](ParameterList& d) {
+                    d.sublist("Boundary Conditions")
+                        .sublist("left")
+                        .set("Region", doubles({0.5, 0.5, 0.6, 0.6}));
+                  }),
+                  "fracsim/Boundary Conditions/left/Region: the box {0.5, 0.5, 0.6, 0.6} contains "
+                  "no cell nucleus");
+  EXPECT_CONTAINS(errorAfter([](ParameterList& d) {
+                    d.sublist("Loads").sublist("pull").set("Node IDs", ints({5, 100000}));
+                  }),
+                  "fracsim/Loads/pull/Node IDs: node 100000 does not exist (ids run 0..199)");
+  EXPECT_CONTAINS(
+      errorAfter([](ParameterList& d) { d.sublist("Time Integrator").set("Final Time", 1.0e-8); }),
+      "fracsim/Time Integrator/Final Time: 1e-08 s is below the Time Step 1e-07 s");
+  EXPECT_CONTAINS(
+      errorAfter([](ParameterList& d) {
+        d.sublist("Boundary Conditions").sublist("left").set("Dofs", std::string("u w"));
+      }),
+      "fracsim/Boundary Conditions/left/Dofs: unknown dof \"w\"");
+  EXPECT_CONTAINS(
+      errorAfter([](ParameterList& d) { d.sublist("Output").set("Tracked Nodes", ints({200})); }),
+      "fracsim/Output/Tracked Nodes: node 200 does not exist");
+  EXPECT_CONTAINS(errorAfter([](ParameterList& d) {
+                    d.sublist("Loads").sublist("pull").remove("Total Force");
+                  }),
+                  "fracsim/Loads/pull: missing required parameter \"Total Force\"");
+  EXPECT_CONTAINS(errorAfter([](ParameterList& d) {
+                    d.sublist("Loads").sublist("pull").set("Region", doubles({0, 0, 1, 1}));
+                  }),
+                  "fracsim/Loads/pull: give either \"Region\" or \"Node IDs\", not both");
+  EXPECT_CONTAINS(errorAfter([](ParameterList& d) {
+                    d.sublist("Loads")
+                        .sublist("pull")
+                        .sublist("Time Function")
+                        .set("Values", doubles({0.0, 1.0}));
+                  }),
+                  "fracsim/Loads/pull/Time Function/Values: must have one value per time");
+  EXPECT_CONTAINS(errorAfter([](ParameterList& d) {
+                    d.sublist("Loads")
+                        .sublist("pull")
+                        .sublist("Time Function")
+                        .set("Times", doubles({0.0, 2.0e-5, 1.0e-5}));
+                  }),
+                  "fracsim/Loads/pull/Time Function/Times: must increase strictly");
+  EXPECT_CONTAINS(errorAfter([](ParameterList& d) { d.sublist("Loads").set("pull", 3.0); }),
+                  "fracsim/Loads/pull: only sublists are allowed here");
+  EXPECT_CONTAINS(errorAfter([](ParameterList& d) {
+                    d.sublist("Geometry").set("Type", std::string("Regular"));
+                    d.sublist("Geometry").sublist("Regular").set("Spacing", 0.003);
+                  }),
+                  "fracsim/Geometry/Regular/Spacing: the spacing must divide the domain");
+  EXPECT_CONTAINS(errorAfter([](ParameterList& d) {
+                    d.sublist("Geometry").set("Type", std::string("File"));
+                    d.sublist("Geometry").sublist("File").set("Nodes", std::string("missing.csv"));
+                  }),
+                  "cannot open geometry file '" FRACSIM_TEST_DATA "/missing.csv'");
+}
+
+TEST(Deck, PassThroughSolverListsAreNotValidatedHere) {
+  EXPECT_EQ(errorAfter([](ParameterList& d) {
+              d.sublist("Time Integrator")
+                  .sublist("Nonlinear Solver")
+                  .set("Nonlinear Solver", std::string("Line Search Based"));
+            }),
+            "");
+}
+
+TEST(TimeFunction, TypesEvaluateAsDocumented) {
+  ParameterList list = TimeFunction::validParameters();
+  list.set("Type", std::string("Ramp"));
+  list.set("Start Time", 1.0);
+  list.set("Duration", 2.0);
+  list.set("Scale", 3.0);
+  TimeFunction ramp = TimeFunction::fromParameters(list, "f");
+  EXPECT_DOUBLE_EQ(ramp(0.5), 0.0);
+  EXPECT_DOUBLE_EQ(ramp(2.0), 1.5);
+  EXPECT_DOUBLE_EQ(ramp(10.0), 3.0);
+  list.set("Type", std::string("Impulse"));
+  TimeFunction impulse = TimeFunction::fromParameters(list, "f");
+  EXPECT_DOUBLE_EQ(impulse(0.9), 0.0);
+  EXPECT_DOUBLE_EQ(impulse(1.0), 3.0);
+  EXPECT_DOUBLE_EQ(impulse(3.0), 0.0);
+  list.set("Type", std::string("Table"));
+  list.set("Times", doubles({0.0, 1.0, 3.0}));
+  list.set("Values", doubles({0.0, 2.0, 0.0}));
+  TimeFunction table = TimeFunction::fromParameters(list, "f");
+  EXPECT_DOUBLE_EQ(table(-1.0), 0.0);
+  EXPECT_DOUBLE_EQ(table(0.5), 3.0);
+  EXPECT_DOUBLE_EQ(table(2.0), 3.0);
+  EXPECT_DOUBLE_EQ(table(5.0), 0.0);
+  EXPECT_DOUBLE_EQ(TimeFunction()(123.0), 1.0);
+}
+
+TEST(ClosestNames, FindsTyposAndPrefixes) {
+  const std::vector<std::string> names = {"Young's Modulus", "Shear Modulus", "Density"};
+  EXPECT_EQ(closestNames("youngs modulus", names).front(), "Young's Modulus");
+  EXPECT_EQ(closestNames("Densty", names).front(), "Density");
+  EXPECT_EQ(closestNames("Shear", names).front(), "Shear Modulus");
+  EXPECT_TRUE(closestNames("Completely Different", names).empty());
+}
+
+namespace {
+
+/// Runs a deck through runDeck in a scratch folder and returns the exit status and messages.
+struct RunResult {
+  int status = -1;
+  std::string message;
+};
+
+RunResult runInScratch(const std::string& deckText, const std::filesystem::path& folder) {
+  std::filesystem::create_directories(folder);
+  const std::string deckPath = (folder / "deck.xml").string();
+  std::ofstream(deckPath) << deckText;
+  const auto cwd = std::filesystem::current_path();
+  std::filesystem::current_path(folder);
+  RunResult result;
+  std::ostringstream log;
+  try {
+    result.status = runDeck(deckPath, MPI_COMM_WORLD, log);
+  } catch (const InputError& e) {
+    result.status = 1;
+    result.message = e.what();
+  }
+  std::filesystem::current_path(cwd);
+  return result;
+}
+
+std::string readFile(const std::filesystem::path& path) {
+  std::ifstream in(path);
+  std::stringstream text;
+  text << in.rdbuf();
+  return text.str();
+}
+
+} // namespace
+
+TEST(Run, AFailedRunLeavesTheOutputDirectoryUntouched) {
+  const auto folder = std::filesystem::temp_directory_path() / "fracsim_input_test_run";
+  std::filesystem::remove_all(folder);
+  const std::string good = readFile(kDeck);
+  RunResult first = runInScratch(good, folder);
+  ASSERT_EQ(first.status, 0) << first.message;
+  const auto results = folder / "results" / "small";
+  ASSERT_TRUE(std::filesystem::exists(results / "fields.h5"));
+  std::ofstream(results / "sentinel.txt") << "earlier results";
+  const auto before = std::filesystem::last_write_time(results / "energy.csv");
+
+  std::string bad = good;
+  bad.replace(bad.find("3.0e10"), 6, "-3.0e10");
+  RunResult second = runInScratch(bad, folder);
+  EXPECT_EQ(second.status, 1);
+  EXPECT_CONTAINS(second.message, "fracsim/Material/Young's Modulus");
+  EXPECT_EQ(readFile(results / "sentinel.txt"), "earlier results");
+  EXPECT_EQ(std::filesystem::last_write_time(results / "energy.csv"), before);
+  EXPECT_FALSE(std::filesystem::exists(folder / "results" / "small.running"));
+
+  RunResult malformed = runInScratch("<ParameterList name=\"fracsim\"><Parameter", folder);
+  EXPECT_EQ(malformed.status, 1);
+  EXPECT_CONTAINS(malformed.message, "deck.xml' is not a valid XML parameter list");
+  EXPECT_EQ(readFile(results / "sentinel.txt"), "earlier results");
+
+  // A successful run replaces the folder as a whole.
+  RunResult third = runInScratch(good, folder);
+  EXPECT_EQ(third.status, 0);
+  EXPECT_FALSE(std::filesystem::exists(results / "sentinel.txt"));
+  EXPECT_TRUE(std::filesystem::exists(results / "deck.xml"));
+}
+
+TEST(Readme, ParameterTablesAreTheGeneratedOnes) {
+  const std::string readme = readFile(std::string(FRACSIM_SOURCE_DIR) + "/README.md");
+  const std::string begin = "<!-- parameters:begin -->\n", end = "<!-- parameters:end -->";
+  const auto from = readme.find(begin), to = readme.find(end);
+  ASSERT_NE(from, std::string::npos);
+  ASSERT_NE(to, std::string::npos);
+  std::ostringstream generated;
+  printParametersMarkdown(*fracsimValidParameters(), kDeckRoot, generated);
+  std::string expected = generated.str();
+  expected.erase(0, expected.find_first_not_of('\n'));
+  EXPECT_EQ(readme.substr(from + begin.size(), to - from - begin.size()), expected)
+      << "run scripts/update-readme-parameters";
+}
+
+TEST(Readme, DocumentsEveryParameter) {
+  const std::string readme = readFile(std::string(FRACSIM_SOURCE_DIR) + "/README.md");
+  ASSERT_FALSE(readme.empty());
+  std::function<void(const ParameterList&, const std::string&)> visit =
+      [&](const ParameterList& list, const std::string& path) {
+        for (auto it = list.begin(); it != list.end(); ++it) {
+          const std::string& name = list.name(it);
+          // A parameter as `name` in a table, a list as the end of a `path/name` heading.
+          const bool documented = readme.find("`" + name + "`") != std::string::npos ||
+                                  readme.find("/" + name + "`") != std::string::npos;
+          EXPECT_TRUE(documented) << path << "/" << name << " is not documented in README.md";
+          if (list.entry(it).isList())
+            visit(list.sublist(name), path + "/" + name);
+        }
+      };
+  visit(*fracsimValidParameters(), "fracsim");
+}

@@ -1,0 +1,248 @@
+// Outputs (INPUT.md): fields.h5 written in parallel re-reads to the same numbers, fields.xdmf
+// points at it, CSV headers are the contract's, and the staging folder protects earlier results.
+
+#include "fracsim/geometry/tessellation.hpp"
+#include "fracsim/io/field_writer.hpp"
+#include "fracsim/io/histories.hpp"
+#include "fracsim/io/output_directory.hpp"
+#include "fracsim/parallel/partition.hpp"
+
+#include <gtest/gtest.h>
+#include <hdf5.h>
+#include <mpi.h>
+
+#include <cmath>
+#include <filesystem>
+#include <fstream>
+#include <sstream>
+
+using namespace fracsim;
+namespace fs = std::filesystem;
+
+namespace {
+
+int rank() {
+  int r = 0;
+  MPI_Comm_rank(MPI_COMM_WORLD, &r);
+  return r;
+}
+
+int size() {
+  int s = 1;
+  MPI_Comm_size(MPI_COMM_WORLD, &s);
+  return s;
+}
+
+/// A scratch folder shared by all ranks (named after the number of ranks so that the 1- and
+/// 2-rank runs of this test do not collide).
+fs::path scratch(const std::string& name) {
+  const fs::path dir =
+      fs::temp_directory_path() / ("fracsim_output_test_np" + std::to_string(size())) / name;
+  if (rank() == 0) {
+    fs::remove_all(dir);
+    fs::create_directories(dir);
+  }
+  MPI_Barrier(MPI_COMM_WORLD);
+  return dir;
+}
+
+template <class T> std::vector<T> readDataset(hid_t file, const std::string& name, hid_t type) {
+  const hid_t dataset = H5Dopen2(file, name.c_str(), H5P_DEFAULT);
+  EXPECT_GE(dataset, 0) << name;
+  const hid_t space = H5Dget_space(dataset);
+  const auto count = H5Sget_simple_extent_npoints(space);
+  std::vector<T> values(static_cast<std::size_t>(count));
+  H5Dread(dataset, type, H5S_ALL, H5S_ALL, H5P_DEFAULT, values.data());
+  H5Sclose(space);
+  H5Dclose(dataset);
+  return values;
+}
+
+std::string firstLine(const fs::path& path) {
+  std::ifstream in(path);
+  std::string line;
+  std::getline(in, line);
+  return line;
+}
+
+} // namespace
+
+TEST(FieldWriter, RereadsToTheSameNumbersOnEveryRankCount) {
+  const Box box{0.0, 0.0, 0.02, 0.01};
+  Lattice lattice = clippedVoronoi(randomNuclei(box, 0.001, 0.0005, 9), box);
+  completeLattice(lattice, 0.1, 2400.0, false);
+  const auto owned = blockOfNodes(lattice.numNodes(), rank(), size());
+  const auto ownedLinks = linksOfOwnedNodes(lattice, owned);
+  const fs::path dir = scratch("fields");
+
+  // A state known in closed form per node id, so the re-read can be checked without the ranks.
+  auto state = [](int id) { return std::array<double, 3>{1e-4 * id, -2e-4 * id, 0.01 * id}; };
+  FieldStep step;
+  step.time = 2.5e-6;
+  for (int id : owned) {
+    const auto s = state(id);
+    step.displacement.insert(step.displacement.end(), s.begin(), s.end());
+    step.velocity.insert(step.velocity.end(), {1.0 * id, 2.0 * id, 3.0 * id});
+    step.damage.push_back(0.5);
+  }
+  for (int k : ownedLinks)
+    step.linkBroken.push_back(k % 3 == 0);
+  {
+    FieldWriter writer(MPI_COMM_WORLD, (dir / "fields.h5").string(), (dir / "fields.xdmf").string(),
+                       lattice, owned, ownedLinks);
+    FieldStep initial = step;
+    initial.time = 0.0;
+    writer.write(initial);
+    writer.write(step);
+  }
+  MPI_Barrier(MPI_COMM_WORLD);
+  if (rank() != 0)
+    return;
+
+  const hid_t file = H5Fopen((dir / "fields.h5").c_str(), H5F_ACC_RDONLY, H5P_DEFAULT);
+  ASSERT_GE(file, 0);
+  const auto nodeId = readDataset<long long>(file, "/lattice/node_id", H5T_NATIVE_LLONG);
+  const auto nucleus = readDataset<double>(file, "/lattice/nucleus", H5T_NATIVE_DOUBLE);
+  const auto mass = readDataset<double>(file, "/lattice/mass", H5T_NATIVE_DOUBLE);
+  const auto topology = readDataset<long long>(file, "/lattice/cell_topology", H5T_NATIVE_LLONG);
+  const auto vertex = readDataset<double>(file, "/lattice/vertex", H5T_NATIVE_DOUBLE);
+  const auto linkId = readDataset<long long>(file, "/lattice/link_id", H5T_NATIVE_LLONG);
+  const auto linkRows = readDataset<long long>(file, "/lattice/link_rows", H5T_NATIVE_LLONG);
+  const auto facet = readDataset<double>(file, "/lattice/facet_length", H5T_NATIVE_DOUBLE);
+  const auto displacement =
+      readDataset<double>(file, "/step_000001/displacement", H5T_NATIVE_DOUBLE);
+  const auto rotation = readDataset<double>(file, "/step_000001/rotation", H5T_NATIVE_DOUBLE);
+  const auto velocity = readDataset<double>(file, "/step_000001/velocity", H5T_NATIVE_DOUBLE);
+  const auto vertexDisplacement =
+      readDataset<double>(file, "/step_000001/vertex_displacement", H5T_NATIVE_DOUBLE);
+  const auto broken = readDataset<int>(file, "/step_000001/link_broken", H5T_NATIVE_INT);
+  double time = -1.0;
+  const hid_t group = H5Gopen2(file, "/step_000001", H5P_DEFAULT);
+  const hid_t attribute = H5Aopen(group, "time", H5P_DEFAULT);
+  H5Aread(attribute, H5T_NATIVE_DOUBLE, &time);
+  H5Aclose(attribute);
+  H5Gclose(group);
+  H5Fclose(file);
+
+  EXPECT_EQ(time, 2.5e-6);
+  ASSERT_EQ(nodeId.size(), static_cast<std::size_t>(lattice.numNodes()));
+  ASSERT_EQ(linkId.size(), static_cast<std::size_t>(lattice.numLinks()));
+  std::vector<long long> rowOf(lattice.numNodes());
+  std::size_t t = 0, v = 0;
+  for (std::size_t row = 0; row < nodeId.size(); ++row) {
+    const int id = static_cast<int>(nodeId[row]);
+    rowOf[id] = static_cast<long long>(row);
+    EXPECT_EQ(nucleus[3 * row], lattice.nucleus[id].x);
+    EXPECT_EQ(nucleus[3 * row + 1], lattice.nucleus[id].y);
+    EXPECT_EQ(mass[row], lattice.mass[id]);
+    const auto s = state(id);
+    EXPECT_EQ(displacement[3 * row], s[0]);
+    EXPECT_EQ(displacement[3 * row + 1], s[1]);
+    EXPECT_EQ(displacement[3 * row + 2], 0.0);
+    EXPECT_EQ(rotation[row], s[2]);
+    EXPECT_EQ(velocity[3 * row + 1], 2.0 * id);
+    // Mixed topology: polygon code 3, vertex count, then the cell's own vertices in order.
+    ASSERT_EQ(topology[t], 3);
+    ASSERT_EQ(topology[t + 1], lattice.numCellVertices(id));
+    for (int k = 0; k < lattice.numCellVertices(id); ++k, ++v) {
+      ASSERT_EQ(topology[t + 2 + k], static_cast<long long>(v));
+      const Point2& p = lattice.polygonVertex[lattice.polygonOffset[id] + k];
+      EXPECT_EQ(vertex[3 * v], p.x);
+      EXPECT_EQ(vertex[3 * v + 1], p.y);
+      // Rigid motion of the vertex with its cell, computed independently here.
+      const double rx = p.x - lattice.nucleus[id].x, ry = p.y - lattice.nucleus[id].y;
+      const double movedX =
+          lattice.nucleus[id].x + s[0] + std::cos(s[2]) * rx - std::sin(s[2]) * ry;
+      const double movedY =
+          lattice.nucleus[id].y + s[1] + std::sin(s[2]) * rx + std::cos(s[2]) * ry;
+      EXPECT_NEAR(p.x + vertexDisplacement[3 * v], movedX, 1e-15);
+      EXPECT_NEAR(p.y + vertexDisplacement[3 * v + 1], movedY, 1e-15);
+    }
+    t += 2 + lattice.numCellVertices(id);
+  }
+  EXPECT_EQ(t, topology.size());
+  for (std::size_t row = 0; row < linkId.size(); ++row) {
+    const int k = static_cast<int>(linkId[row]);
+    EXPECT_EQ(linkRows[2 * row], rowOf[lattice.linkNode1[k]]);
+    EXPECT_EQ(linkRows[2 * row + 1], rowOf[lattice.linkNode2[k]]);
+    EXPECT_EQ(facet[row], lattice.facetLength[k]);
+    EXPECT_EQ(broken[row], k % 3 == 0 ? 1 : 0);
+  }
+
+  std::ifstream xdmf(dir / "fields.xdmf");
+  std::stringstream text;
+  text << xdmf.rdbuf();
+  EXPECT_NE(text.str().find("<Time Value=\"2.5000000000000002e-06\"/>"), std::string::npos);
+  EXPECT_NE(text.str().find("fields.h5:/step_000001/vertex_displacement"), std::string::npos);
+  EXPECT_NE(text.str().find("TopologyType=\"Mixed\" NumberOfElements=\"" +
+                            std::to_string(lattice.numNodes()) + "\""),
+            std::string::npos);
+}
+
+TEST(Histories, HeadersAreTheContracts) {
+  const fs::path dir = scratch("csv");
+  if (rank() != 0)
+    return;
+  {
+    EnergyHistory energy((dir / "energy.csv").string(), true);
+    EnergyTerms terms;
+    terms.kinetic = 2.0;
+    energy.write(0.0, terms);
+    terms.kinetic = 1.0;
+    terms.stored = 0.5;
+    terms.numerical = 0.25;
+    energy.write(1.0, terms);
+    TrackedHistory((dir / "tracked.csv").string(), true).write(0.0, 12, 1.0, 2.0, 3.0);
+  }
+  Lattice pair;
+  pair.linkNode1 = {0, 1};
+  pair.linkNode2 = {1, 2};
+  writeLinkStates((dir / "links.csv").string(), pair, {0, 1}, {0.0, 3.5e-4});
+  EXPECT_EQ(firstLine(dir / "energy.csv"),
+            "time,kinetic,stored,contact,external_work,damping,fracture,numerical,balance_error");
+  EXPECT_EQ(firstLine(dir / "tracked.csv"), "time,node,u,v,psi");
+  EXPECT_EQ(firstLine(dir / "links.csv"), "i,j,broken,break_time");
+  std::ifstream energy(dir / "energy.csv");
+  std::string line;
+  std::getline(energy, line);
+  std::getline(energy, line);
+  EXPECT_EQ(line, "0,2,0,0,0,0,0,0,0");
+  std::getline(energy, line);
+  EXPECT_EQ(line, "1,1,0.5,0,0,0,0,0.25,-0.25"); // 1 + 0.5 + 0.25 - 2 unexplained
+  std::ifstream links(dir / "links.csv");
+  std::getline(links, line);
+  std::getline(links, line);
+  EXPECT_EQ(line, "0,1,0,nan");
+  std::getline(links, line);
+  EXPECT_EQ(line, "1,2,1,0.00035");
+}
+
+TEST(OutputDirectory, CommitReplacesAndAbandonKeepsTheEarlierResults) {
+  const fs::path dir = scratch("staging");
+  const std::string results = (dir / "results").string();
+  {
+    OutputDirectory first(results, "fracsim/Output/Directory", MPI_COMM_WORLD);
+    if (rank() == 0)
+      std::ofstream(first.file("a.txt")) << "first";
+    first.commit();
+  }
+  {
+    OutputDirectory second(results, "fracsim/Output/Directory", MPI_COMM_WORLD);
+    if (rank() == 0)
+      std::ofstream(second.file("a.txt")) << "second";
+    // Destroyed without commit: the run failed.
+  }
+  MPI_Barrier(MPI_COMM_WORLD);
+  if (rank() == 0) {
+    std::ifstream in(fs::path(results) / "a.txt");
+    std::string text;
+    in >> text;
+    EXPECT_EQ(text, "first");
+    EXPECT_TRUE(fs::exists(results + ".failed/a.txt"));
+    EXPECT_FALSE(fs::exists(results + ".running"));
+  }
+  MPI_Barrier(MPI_COMM_WORLD);
+  EXPECT_THROW(
+      OutputDirectory("/proc/forbidden/results", "fracsim/Output/Directory", MPI_COMM_WORLD),
+      std::runtime_error);
+}
