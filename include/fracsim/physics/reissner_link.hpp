@@ -1,0 +1,134 @@
+#pragma once
+// The geometrically exact planar (Reissner) beam link of MODEL.md section 2: strains, resultants,
+// stored energy, internal force and consistent tangent of one link, as pure functions on plain
+// values so that they run inside Kokkos kernels and are unit-tested on the host in isolation.
+//
+// Dofs of a link: d = (u1, v1, psi1, u2, v2, psi2). With the reference axis e and normal n,
+// a = e.D / l, b = n.D / l (D = (u2 - u1, v2 - v1)) and the mean rotation pb = (psi1 + psi2)/2:
+//   Sigma = cos(pb)(1 + a) + sin(pb) b - 1,  Gamma = -sin(pb)(1 + a) + cos(pb) b,
+//   K = (psi2 - psi1) / l,  W = l/2 (EA Sigma^2 + GA_s Gamma^2 + EI K^2).
+// f = dW/dd and k = d2W/dd2 follow exactly; with g1 = dSigma/d(a,b) and g2 = dGamma/d(a,b)
+// pulled back to d, and p = dpb/dd:
+//   dSigma/dd = g1 + Gamma p,  dGamma/dd = g2 - (1 + Sigma) p,  dK/dd = (0,0,-1,0,0,1)/l,
+//   d2Sigma/dd2 = g2 p' + p g2' - (1 + Sigma) p p',  d2Gamma/dd2 = -(g1 p' + p g1') - Gamma p p'.
+
+#include <Kokkos_Macros.hpp>
+
+#include <cmath>
+
+namespace fracsim {
+
+/// Reference geometry and stiffnesses of one link.
+struct LinkSection {
+  double length = 0.0;           ///< reference length l [m]
+  double axisX = 1.0;            ///< e_x of the unit reference axis e = (X2 - X1)/l
+  double axisY = 0.0;            ///< e_y
+  double axialStiffness = 0.0;   ///< EA [N]
+  double shearStiffness = 0.0;   ///< G A_s = G kappa A [N]
+  double bendingStiffness = 0.0; ///< EI [N m^2]
+};
+
+/// The strain measures of MODEL.md section 2, constant along the link.
+struct LinkStrains {
+  double axial = 0.0;     ///< Sigma [-]
+  double shear = 0.0;     ///< Gamma [-]
+  double curvature = 0.0; ///< K [1/m]
+};
+
+/// Strains of a link whose dofs are d = (u1, v1, psi1, u2, v2, psi2).
+KOKKOS_INLINE_FUNCTION LinkStrains linkStrains(const LinkSection& link, const double d[6]) {
+  const double dx = d[3] - d[0], dy = d[4] - d[1];
+  const double a = (link.axisX * dx + link.axisY * dy) / link.length;
+  const double b = (-link.axisY * dx + link.axisX * dy) / link.length;
+  const double meanRotation = 0.5 * (d[2] + d[5]);
+  const double c = std::cos(meanRotation), s = std::sin(meanRotation);
+  return {c * (1.0 + a) + s * b - 1.0, -s * (1.0 + a) + c * b, (d[5] - d[2]) / link.length};
+}
+
+/// Stored energy W = l/2 (EA Sigma^2 + GA_s Gamma^2 + EI K^2) [J].
+KOKKOS_INLINE_FUNCTION double linkEnergy(const LinkSection& link, const LinkStrains& e) {
+  return 0.5 * link.length *
+         (link.axialStiffness * e.axial * e.axial + link.shearStiffness * e.shear * e.shear +
+          link.bendingStiffness * e.curvature * e.curvature);
+}
+
+namespace detail {
+
+/// The first derivatives of Sigma, Gamma, K and pb with respect to d, and the strains.
+struct LinkGradients {
+  LinkStrains strains;
+  double g1[6], g2[6], p[6]; ///< see the file comment
+  double dAxial[6], dShear[6], dCurvature[6];
+};
+
+KOKKOS_INLINE_FUNCTION void linkGradients(const LinkSection& link, const double d[6],
+                                          LinkGradients& out) {
+  const double dx = d[3] - d[0], dy = d[4] - d[1];
+  const double ex = link.axisX, ey = link.axisY, inverseLength = 1.0 / link.length;
+  const double a = (ex * dx + ey * dy) * inverseLength;
+  const double b = (-ey * dx + ex * dy) * inverseLength;
+  const double meanRotation = 0.5 * (d[2] + d[5]);
+  const double c = std::cos(meanRotation), s = std::sin(meanRotation);
+  const double axial = c * (1.0 + a) + s * b - 1.0;
+  const double shear = -s * (1.0 + a) + c * b;
+  out.strains = {axial, shear, (d[5] - d[2]) * inverseLength};
+  // t1 = c e + s n and t2 = -s e + c n in global components, divided by l.
+  const double t1x = (c * ex - s * ey) * inverseLength, t1y = (c * ey + s * ex) * inverseLength;
+  const double t2x = (-s * ex - c * ey) * inverseLength, t2y = (-s * ey + c * ex) * inverseLength;
+  const double g1[6] = {-t1x, -t1y, 0.0, t1x, t1y, 0.0};
+  const double g2[6] = {-t2x, -t2y, 0.0, t2x, t2y, 0.0};
+  const double p[6] = {0.0, 0.0, 0.5, 0.0, 0.0, 0.5};
+  for (int i = 0; i < 6; ++i) {
+    out.g1[i] = g1[i];
+    out.g2[i] = g2[i];
+    out.p[i] = p[i];
+    out.dAxial[i] = g1[i] + shear * p[i];
+    out.dShear[i] = g2[i] - (1.0 + axial) * p[i];
+    out.dCurvature[i] = 0.0;
+  }
+  out.dCurvature[2] = -inverseLength;
+  out.dCurvature[5] = inverseLength;
+}
+
+} // namespace detail
+
+/// Internal force f = dW/dd of a link (translations in N, moments in N m); returns W [J].
+KOKKOS_INLINE_FUNCTION double linkForce(const LinkSection& link, const double d[6], double f[6]) {
+  detail::LinkGradients g;
+  detail::linkGradients(link, d, g);
+  const double l = link.length;
+  const double normal = link.axialStiffness * g.strains.axial;
+  const double shear = link.shearStiffness * g.strains.shear;
+  const double moment = link.bendingStiffness * g.strains.curvature;
+  for (int i = 0; i < 6; ++i)
+    f[i] = l * (normal * g.dAxial[i] + shear * g.dShear[i] + moment * g.dCurvature[i]);
+  return linkEnergy(link, g.strains);
+}
+
+/// Internal force f (6) and consistent tangent k = d2W/dd2 (6 x 6, row-major), geometric terms
+/// included; returns W [J].
+KOKKOS_INLINE_FUNCTION double linkForceAndTangent(const LinkSection& link, const double d[6],
+                                                  double f[6], double k[36]) {
+  detail::LinkGradients g;
+  detail::linkGradients(link, d, g);
+  const double l = link.length;
+  const double EA = link.axialStiffness, GA = link.shearStiffness, EI = link.bendingStiffness;
+  const double normal = EA * g.strains.axial;
+  const double shear = GA * g.strains.shear;
+  const double moment = EI * g.strains.curvature;
+  const double stretch = 1.0 + g.strains.axial;
+  for (int i = 0; i < 6; ++i) {
+    f[i] = l * (normal * g.dAxial[i] + shear * g.dShear[i] + moment * g.dCurvature[i]);
+    for (int j = 0; j < 6; ++j) {
+      const double material = EA * g.dAxial[i] * g.dAxial[j] + GA * g.dShear[i] * g.dShear[j] +
+                              EI * g.dCurvature[i] * g.dCurvature[j];
+      const double pp = g.p[i] * g.p[j];
+      const double axialHessian = g.g2[i] * g.p[j] + g.p[i] * g.g2[j] - stretch * pp;
+      const double shearHessian = -(g.g1[i] * g.p[j] + g.p[i] * g.g1[j]) - g.strains.shear * pp;
+      k[6 * i + j] = l * (material + normal * axialHessian + shear * shearHessian);
+    }
+  }
+  return linkEnergy(link, g.strains);
+}
+
+} // namespace fracsim
