@@ -19,16 +19,21 @@ add_library(fracsim_core SHARED
   loads/conditions.cpp
   loads/region.cpp
   loads/time_function.cpp
+  parallel/link_system.cpp
   parallel/partition.cpp
   physics/contact.cpp
   physics/fracture.cpp
   physics/material.cpp
+  solvers/nonlinear_solver.cpp
+  solvers/static_problem.cpp
   time/integrator_parameters.cpp
 )
 target_include_directories(fracsim_core PUBLIC ${PROJECT_SOURCE_DIR}/include)
 target_link_libraries(fracsim_core
   PUBLIC fracsim_trilinos_headers trilinos_teuchosparameterlist trilinos_teuchoscore
-         MPI::MPI_CXX
+         trilinos_tpetra trilinos_kokkoscore MPI::MPI_CXX
+  PRIVATE trilinos_nox trilinos_stratimikos trilinos_stratimikosbelos trilinos_stratimikosamesos2
+          trilinos_ifpack2-adapters trilinos_muelu-adapters trilinos_thyratpetra
   PRIVATE fracsim_warnings HDF5::HDF5)
 # CGAL stays in the tessellation unit; only it gets CGAL's flags (-frounding-math).
 set_source_files_properties(geometry/voronoi_tessellation.cpp PROPERTIES COMPILE_OPTIONS "-frounding-math")

@@ -2,13 +2,19 @@
 
 #include "fracsim/app/simulation.hpp"
 
+#include <Tpetra_Core.hpp>
 #include <mpi.h>
 
 #include <iostream>
 
 int main(int argc, char* argv[]) {
   MPI_Init(&argc, &argv);
-  const int status = fracsim::runCommandLine(argc, argv, std::cout, std::cerr);
+  int status = 0;
+  {
+    // Kokkos lives inside MPI: the guard finalises Kokkos before MPI_Finalize.
+    Tpetra::ScopeGuard tpetra(&argc, &argv);
+    status = fracsim::runCommandLine(argc, argv, std::cout, std::cerr);
+  }
   MPI_Finalize();
   return status;
 }

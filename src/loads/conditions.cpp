@@ -126,3 +126,40 @@ Conditions readConditions(const Teuchos::ParameterList& deck, const Lattice& lat
 }
 
 } // namespace fracsim
+
+namespace fracsim {
+
+std::vector<char> constrainedDofs(const Conditions& conditions, int numNodes) {
+  std::vector<char> constrained(3 * static_cast<std::size_t>(numNodes), 0);
+  for (const auto& condition : conditions.dirichlet)
+    for (int node : condition.nodes)
+      for (int d = 0; d < 3; ++d)
+        if (condition.dofs[d])
+          constrained[3 * static_cast<std::size_t>(node) + d] = 1;
+  return constrained;
+}
+
+std::vector<double> prescribedValues(const Conditions& conditions, int numNodes, double t) {
+  std::vector<double> values(3 * static_cast<std::size_t>(numNodes), 0.0);
+  for (const auto& condition : conditions.dirichlet) {
+    const double value = condition.displacement * condition.function(t);
+    for (int node : condition.nodes)
+      for (int d = 0; d < 3; ++d)
+        if (condition.dofs[d])
+          values[3 * static_cast<std::size_t>(node) + d] = value;
+  }
+  return values;
+}
+
+std::vector<double> externalForces(const Conditions& conditions, int numNodes, double t) {
+  std::vector<double> forces(3 * static_cast<std::size_t>(numNodes), 0.0);
+  for (const auto& load : conditions.loads) {
+    const double share = load.function(t) / static_cast<double>(load.nodes.size());
+    for (int node : load.nodes)
+      for (int d = 0; d < 3; ++d)
+        forces[3 * static_cast<std::size_t>(node) + d] += share * load.totalForce[d];
+  }
+  return forces;
+}
+
+} // namespace fracsim

@@ -2,6 +2,7 @@
 
 #include "fracsim/input_error.hpp"
 #include "fracsim/io/parameters.hpp"
+#include "fracsim/solvers/nonlinear_solver.hpp"
 
 #include <sstream>
 
@@ -22,6 +23,8 @@ Teuchos::ParameterList timeIntegratorValidParameters() {
                 nonNegative());
   declareDouble(list, "Rayleigh Stiffness Coefficient", 0.0,
                 "a1 of the damping C = a0 M + a1 K0 [s]", nonNegative());
+
+  declareNewtonParameters(list);
 
   Teuchos::ParameterList& newmark = list.sublist("Newmark", false, "Newmark's scheme");
   declareDouble(newmark, "beta", 0.25, "Newmark beta (1/4: trapezoidal rule) [-]",
@@ -51,9 +54,12 @@ Teuchos::ParameterList timeIntegratorValidParameters() {
              closed(1, 1.0e9));
 
   list.sublist("Nonlinear Solver", false,
-               "A NOX parameter list, passed to NOX as it is (validated by NOX)");
+               "A NOX parameter list, passed to NOX as it is (default: \"Line Search Based\" "
+               "with a full Newton step; a \"Status Tests\" sublist in NOX's format replaces "
+               "fracsim's convergence tests)");
   list.sublist("Linear Solver", false,
-               "A Stratimikos parameter list, passed to Stratimikos as it is (validated by it)");
+               "A Stratimikos parameter list, passed to Stratimikos as it is (default: Amesos2 "
+               "KLU2 on one rank, Belos GMRES with Ifpack2 block Jacobi on several)");
   return list;
 }
 

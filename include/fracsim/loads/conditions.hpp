@@ -55,6 +55,16 @@ Teuchos::ParameterList initialConditionsValidParameters();
 Conditions readConditions(const Teuchos::ParameterList& deck, const Lattice& lattice,
                           const std::string& path);
 
+/// One flag per global dof (3 * node + {u, v, psi}): whether a boundary condition prescribes it.
+std::vector<char> constrainedDofs(const Conditions& conditions, int numNodes);
+
+/// The prescribed value of every constrained dof at time t, per global dof (later conditions
+/// override earlier ones on shared dofs); 0 elsewhere.
+std::vector<double> prescribedValues(const Conditions& conditions, int numNodes, double t);
+
+/// The external nodal forces at time t, per global dof [N, N m].
+std::vector<double> externalForces(const Conditions& conditions, int numNodes, double t);
+
 /// The dof mask of a "Dofs" string such as "u v psi"; InputError naming `path` on an unknown
 /// or repeated name.
 std::array<bool, 3> parseDofs(const std::string& text, const std::string& path);

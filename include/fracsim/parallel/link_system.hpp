@@ -1,0 +1,87 @@
+#pragma once
+// The lattice's links distributed over MPI ranks (issue 3): dof maps (3 dofs per node, global dof
+// 3 * node + {0: u, 1: v, 2: psi}), the Jacobian graph built once, and the Kokkos kernels that
+// evaluate internal forces and consistent tangents.
+//
+// A rank owns the nodes the partition gives it and computes every link that touches one of them
+// (links across the cut are computed on both sides), summing only into its own rows: assembly
+// needs no communication beyond importing the ghost displacements, and each row sums its links
+// in global link order, so results do not depend on the number of ranks.
+
+#include "fracsim/geometry/lattice.hpp"
+#include "fracsim/parallel/tpetra_types.hpp"
+#include "fracsim/physics/material.hpp"
+
+#include <Kokkos_Core.hpp>
+
+#include <vector>
+
+namespace fracsim {
+
+/// Distributed links of one lattice and the kernels over them.
+class LinkSystem {
+public:
+  /// Builds maps, ghosting and the graph; `owner` gives the rank of every node (the same on all
+  /// ranks of `comm`).
+  LinkSystem(const Lattice& lattice, const Material& material, const std::vector<int>& owner,
+             const Teuchos::RCP<const Comm>& comm);
+
+  /// Owned dofs, node by node in ownedNodes() order: the space of displacements and residuals.
+  const Teuchos::RCP<const Map>& ownedMap() const { return ownedMap_; }
+  /// Owned then ghost dofs: what the kernels read.
+  const Teuchos::RCP<const Map>& overlapMap() const { return overlapMap_; }
+  /// Global ids of the owned nodes, sorted.
+  const std::vector<int>& ownedNodes() const { return ownedNodes_; }
+  /// Global ids of the links this rank computes (those touching an owned node), sorted.
+  const std::vector<int>& localLinks() const { return localLinks_; }
+  /// Global ids of the links whose first node is owned: each link belongs to exactly one rank.
+  const std::vector<int>& ownedLinks() const { return ownedLinks_; }
+  /// The communicator.
+  const Teuchos::RCP<const Comm>& comm() const { return comm_; }
+
+  /// A new matrix on the fixed Jacobian graph (owned rows, overlap columns).
+  Teuchos::RCP<CrsMatrix> createMatrix() const;
+
+  /// Marks dofs whose value is prescribed (`constrained` has one flag per global dof): the
+  /// tangent gets zero rows and columns there and `diagonal` on the diagonal, which keeps it
+  /// symmetric.
+  void setConstrainedDofs(const std::vector<char>& constrained, double diagonal);
+
+  /// Marks broken links (one flag per global link): they carry no force and no stiffness.
+  void setBrokenLinks(const std::vector<char>& broken);
+
+  /// Internal force on the owned dofs for the owned displacement `d`; returns the stored energy
+  /// of all intact links (collective).
+  double internalForce(const Vector& d, Vector& force) const;
+
+  /// Internal force and consistent tangent (values refilled on the fixed graph); returns the
+  /// stored energy (collective).
+  double internalForceAndTangent(const Vector& d, Vector& force, CrsMatrix& tangent) const;
+
+  /// The mean axial stiffness EA/l of the links [N/m]: a well-scaled diagonal for constrained
+  /// dofs.
+  double typicalStiffness() const { return typicalStiffness_; }
+
+private:
+  /// Imports the ghost displacements of `d` into the overlap vector.
+  void gather(const Vector& d) const;
+
+  Teuchos::RCP<const Comm> comm_;
+  Teuchos::RCP<const Map> ownedMap_, overlapMap_;
+  Teuchos::RCP<const Import> importer_;
+  Teuchos::RCP<const CrsGraph> graph_;
+  Teuchos::RCP<Vector> overlapDisplacement_;
+  std::vector<int> ownedNodes_, localNodes_, localLinks_, ownedLinks_;
+  int numOwnedNodes_ = 0;
+  double typicalStiffness_ = 0.0;
+
+  Kokkos::View<int* [2], DeviceType> linkNodes_;        ///< local node indices of each local link
+  Kokkos::View<double* [6], DeviceType> linkSection_;   ///< l, e_x, e_y, EA, GA_s, EI
+  Kokkos::View<int*, DeviceType> linkIntact_;           ///< 1 intact, 0 broken
+  Kokkos::View<int*, DeviceType> linkCountsEnergy_;     ///< 1 when this rank owns the link
+  Kokkos::View<int*, DeviceType> dofConstrained_;       ///< per overlap dof
+  Kokkos::View<int*, DeviceType> ownedConstrainedDofs_; ///< local rows of constrained owned dofs
+  double constrainedDiagonal_ = 1.0;
+};
+
+} // namespace fracsim

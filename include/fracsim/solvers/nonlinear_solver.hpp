@@ -1,0 +1,80 @@
+#pragma once
+// Newton's method for one nonlinear step: a Thyra model evaluator over the Tpetra objects of a
+// LinkSystem, NOX for the iteration, Stratimikos for the linear solves. Thyra, NOX and
+// Stratimikos stay in the .cpp.
+
+#include "fracsim/parallel/link_system.hpp"
+
+#include <Teuchos_ParameterList.hpp>
+
+#include <memory>
+#include <string>
+#include <vector>
+
+namespace fracsim {
+
+/// The residual of one step and its Jacobian, as an integrator defines them. Constrained dofs
+/// are the solver's business: their residual rows are replaced, and the Jacobian must already
+/// carry zero rows and columns there with LinkSystem::typicalStiffness() on the diagonal (which
+/// LinkSystem::internalForceAndTangent does).
+class NonlinearProblem {
+public:
+  virtual ~NonlinearProblem() = default;
+  /// r(x) on the owned dofs; also dr/dx on the fixed graph when `jacobian` is not null.
+  virtual void evaluate(const Vector& x, Vector& residual, CrsMatrix* jacobian) = 0;
+};
+
+/// What one solve did.
+struct SolveReport {
+  bool converged = false;
+  int iterations = 0;
+  std::vector<double> residualNorms; ///< ||r|| at the start and after every Newton iteration
+  std::vector<double> updateNorms;   ///< ||dx|| of every Newton iteration
+};
+
+/// Settings of the nonlinear solve that fracsim owns (the rest is NOX's and Stratimikos' lists).
+struct NewtonSettings {
+  double relativeTolerance = 1e-10; ///< ||r|| <= this * ||r0|| converges
+  double absoluteTolerance = 1e-8;  ///< ||r|| <= this [N] converges
+  /// ... or the update dx is this small relative to x (weighted RMS), which the residual of a
+  /// slender lattice cannot always show: round-off of EA times the strain floors it.
+  double updateTolerance = 1e-12;
+  int maxIterations = 25;
+};
+
+/// Declares "Nonlinear Relative Tolerance", "Nonlinear Absolute Tolerance", "Nonlinear Update
+/// Tolerance" and "Maximum Nonlinear Iterations" in the Time Integrator valid list.
+void declareNewtonParameters(Teuchos::ParameterList& list);
+
+/// The Newton settings of a validated Time Integrator list.
+NewtonSettings readNewtonSettings(const Teuchos::ParameterList& list);
+
+/// NOX + Stratimikos on a LinkSystem's owned dofs.
+class NonlinearSolver {
+public:
+  /// `nonlinear` is NOX's list (a "Status Tests" sublist, if any, replaces fracsim's tests),
+  /// `linear` Stratimikos' (empty: Amesos2 KLU2 on one rank, Belos GMRES with Ifpack2 block
+  /// Jacobi on several). `path` names the Time Integrator list in messages; InputError on a
+  /// solver that cannot work here (Amesos2 on several ranks gives wrong answers in 13.2).
+  NonlinearSolver(const LinkSystem& system, const Teuchos::ParameterList& nonlinear,
+                  const Teuchos::ParameterList& linear, const NewtonSettings& settings,
+                  const std::string& path);
+  ~NonlinearSolver();
+
+  /// Dofs with prescribed values (one flag per global dof); their residual is
+  /// typicalStiffness * (x - prescribed).
+  void setConstrainedDofs(const std::vector<char>& constrained);
+
+  /// Solves r(x) = 0 from the guess in `x` (updated in place), with the prescribed values of the
+  /// constrained dofs in `prescribed`.
+  SolveReport solve(NonlinearProblem& problem, Vector& x, const Vector& prescribed);
+
+  /// The Stratimikos list in use, defaults filled.
+  const Teuchos::ParameterList& linearSolverParameters() const;
+
+private:
+  struct Impl;
+  std::unique_ptr<Impl> impl_;
+};
+
+} // namespace fracsim

@@ -1,0 +1,300 @@
+#include "fracsim/parallel/link_system.hpp"
+
+#include "fracsim/physics/reissner_link.hpp"
+
+#include <Teuchos_OrdinalTraits.hpp>
+
+#include <algorithm>
+#include <numeric>
+
+namespace fracsim {
+
+namespace {
+
+Teuchos::RCP<const Map> dofMap(const std::vector<int>& nodes,
+                               const Teuchos::RCP<const Comm>& comm) {
+  std::vector<GlobalOrdinal> dofs;
+  dofs.reserve(3 * nodes.size());
+  for (int node : nodes)
+    for (int d = 0; d < 3; ++d)
+      dofs.push_back(3 * static_cast<GlobalOrdinal>(node) + d);
+  const auto invalid = Teuchos::OrdinalTraits<Tpetra::global_size_t>::invalid();
+  return Teuchos::rcp(new Map(invalid, Teuchos::ArrayView<const GlobalOrdinal>(dofs), 0, comm));
+}
+
+} // namespace
+
+LinkSystem::LinkSystem(const Lattice& lattice, const Material& material,
+                       const std::vector<int>& owner, const Teuchos::RCP<const Comm>& comm)
+    : comm_(comm) {
+  const int rank = comm->getRank();
+  const int numNodes = lattice.numNodes();
+  for (int n = 0; n < numNodes; ++n)
+    if (owner[n] == rank)
+      ownedNodes_.push_back(n);
+  numOwnedNodes_ = static_cast<int>(ownedNodes_.size());
+
+  std::vector<int> localIndex(static_cast<std::size_t>(numNodes), -1);
+  for (int i = 0; i < numOwnedNodes_; ++i)
+    localIndex[ownedNodes_[i]] = i;
+  std::vector<int> ghosts;
+  for (int k = 0; k < lattice.numLinks(); ++k) {
+    const int a = lattice.linkNode1[k], b = lattice.linkNode2[k];
+    if (owner[a] != rank && owner[b] != rank)
+      continue;
+    localLinks_.push_back(k);
+    if (owner[a] == rank)
+      ownedLinks_.push_back(k);
+    for (int n : {a, b})
+      if (owner[n] != rank)
+        ghosts.push_back(n);
+  }
+  std::sort(ghosts.begin(), ghosts.end());
+  ghosts.erase(std::unique(ghosts.begin(), ghosts.end()), ghosts.end());
+  localNodes_ = ownedNodes_;
+  localNodes_.insert(localNodes_.end(), ghosts.begin(), ghosts.end());
+  for (std::size_t i = ownedNodes_.size(); i < localNodes_.size(); ++i)
+    localIndex[localNodes_[i]] = static_cast<int>(i);
+
+  ownedMap_ = dofMap(ownedNodes_, comm);
+  overlapMap_ = dofMap(localNodes_, comm);
+  importer_ = Teuchos::rcp(new Import(ownedMap_, overlapMap_));
+  overlapDisplacement_ = Teuchos::rcp(new Vector(overlapMap_));
+
+  // Link data for the kernels.
+  const int numLocalLinks = static_cast<int>(localLinks_.size());
+  linkNodes_ = Kokkos::View<int* [2], DeviceType>("link nodes", numLocalLinks);
+  linkSection_ = Kokkos::View<double* [6], DeviceType>("link sections", numLocalLinks);
+  linkIntact_ = Kokkos::View<int*, DeviceType>("link intact", numLocalLinks);
+  linkCountsEnergy_ = Kokkos::View<int*, DeviceType>("link counts energy", numLocalLinks);
+  auto nodesHost = Kokkos::create_mirror_view(linkNodes_);
+  auto sectionHost = Kokkos::create_mirror_view(linkSection_);
+  auto intactHost = Kokkos::create_mirror_view(linkIntact_);
+  auto countsHost = Kokkos::create_mirror_view(linkCountsEnergy_);
+  const double E = material.youngsModulus, G = material.shearModulus;
+  for (int i = 0; i < numLocalLinks; ++i) {
+    const int k = localLinks_[i];
+    nodesHost(i, 0) = localIndex[lattice.linkNode1[k]];
+    nodesHost(i, 1) = localIndex[lattice.linkNode2[k]];
+    const double angle = lattice.linkOrientation[k];
+    sectionHost(i, 0) = lattice.linkLength[k];
+    sectionHost(i, 1) = std::cos(angle);
+    sectionHost(i, 2) = std::sin(angle);
+    sectionHost(i, 3) = E * lattice.linkArea[k];
+    sectionHost(i, 4) = G * material.shearCorrection * lattice.linkArea[k];
+    sectionHost(i, 5) = E * lattice.linkSecondMoment[k];
+    intactHost(i) = 1;
+    countsHost(i) = owner[lattice.linkNode1[k]] == rank ? 1 : 0;
+  }
+  Kokkos::deep_copy(linkNodes_, nodesHost);
+  Kokkos::deep_copy(linkSection_, sectionHost);
+  Kokkos::deep_copy(linkIntact_, intactHost);
+  Kokkos::deep_copy(linkCountsEnergy_, countsHost);
+  dofConstrained_ = Kokkos::View<int*, DeviceType>("dof constrained", 3 * localNodes_.size());
+  ownedConstrainedDofs_ = Kokkos::View<int*, DeviceType>("owned constrained dofs", 0);
+
+  double stiffness = 0.0;
+  for (int k = 0; k < lattice.numLinks(); ++k)
+    stiffness += E * lattice.linkArea[k] / lattice.linkLength[k];
+  typicalStiffness_ =
+      lattice.numLinks() > 0 ? stiffness / lattice.numLinks() : E * lattice.thickness;
+
+  // Jacobian graph: each owned dof row couples to the dofs of its node and of its linked nodes.
+  std::vector<std::vector<int>> neighbours(static_cast<std::size_t>(numOwnedNodes_));
+  for (int i = 0; i < numOwnedNodes_; ++i)
+    neighbours[i].push_back(i);
+  for (int i = 0; i < numLocalLinks; ++i) {
+    const int a = nodesHost(i, 0), b = nodesHost(i, 1);
+    if (a < numOwnedNodes_)
+      neighbours[a].push_back(b);
+    if (b < numOwnedNodes_)
+      neighbours[b].push_back(a);
+  }
+  using LocalGraph = CrsGraph::local_graph_device_type;
+  typename LocalGraph::row_map_type::non_const_type rowPointers("row pointers",
+                                                                3 * numOwnedNodes_ + 1);
+  auto rowPointersHost = Kokkos::create_mirror_view(rowPointers);
+  std::size_t entries = 0;
+  rowPointersHost(0) = 0;
+  for (int i = 0; i < numOwnedNodes_; ++i) {
+    auto& list = neighbours[i];
+    std::sort(list.begin(), list.end());
+    list.erase(std::unique(list.begin(), list.end()), list.end());
+    for (int d = 0; d < 3; ++d) {
+      entries += 3 * list.size();
+      rowPointersHost(3 * i + d + 1) = entries;
+    }
+  }
+  typename LocalGraph::entries_type::non_const_type columns("columns", entries);
+  auto columnsHost = Kokkos::create_mirror_view(columns);
+  std::size_t next = 0;
+  for (int i = 0; i < numOwnedNodes_; ++i)
+    for (int d = 0; d < 3; ++d)
+      for (int j : neighbours[i])
+        for (int e = 0; e < 3; ++e)
+          columnsHost(next++) = 3 * j + e;
+  Kokkos::deep_copy(rowPointers, rowPointersHost);
+  Kokkos::deep_copy(columns, columnsHost);
+  auto graph = Teuchos::rcp(new CrsGraph(ownedMap_, overlapMap_, rowPointers, columns));
+  graph->fillComplete(ownedMap_, ownedMap_);
+  graph_ = graph;
+}
+
+Teuchos::RCP<CrsMatrix> LinkSystem::createMatrix() const {
+  auto matrix = Teuchos::rcp(new CrsMatrix(graph_));
+  matrix->fillComplete();
+  return matrix;
+}
+
+void LinkSystem::setConstrainedDofs(const std::vector<char>& constrained, double diagonal) {
+  constrainedDiagonal_ = diagonal;
+  auto host = Kokkos::create_mirror_view(dofConstrained_);
+  std::vector<int> ownedRows;
+  for (std::size_t i = 0; i < localNodes_.size(); ++i)
+    for (int d = 0; d < 3; ++d) {
+      const int flag = constrained[3 * static_cast<std::size_t>(localNodes_[i]) + d] ? 1 : 0;
+      host(3 * i + d) = flag;
+      if (flag && static_cast<int>(i) < numOwnedNodes_)
+        ownedRows.push_back(static_cast<int>(3 * i + d));
+    }
+  Kokkos::deep_copy(dofConstrained_, host);
+  ownedConstrainedDofs_ =
+      Kokkos::View<int*, DeviceType>("owned constrained dofs", ownedRows.size());
+  auto rowsHost = Kokkos::create_mirror_view(ownedConstrainedDofs_);
+  for (std::size_t r = 0; r < ownedRows.size(); ++r)
+    rowsHost(r) = ownedRows[r];
+  Kokkos::deep_copy(ownedConstrainedDofs_, rowsHost);
+}
+
+void LinkSystem::setBrokenLinks(const std::vector<char>& broken) {
+  auto host = Kokkos::create_mirror_view(linkIntact_);
+  for (std::size_t i = 0; i < localLinks_.size(); ++i)
+    host(i) = broken[localLinks_[i]] ? 0 : 1;
+  Kokkos::deep_copy(linkIntact_, host);
+}
+
+void LinkSystem::gather(const Vector& d) const {
+  overlapDisplacement_->doImport(d, *importer_, Tpetra::INSERT);
+}
+
+namespace {
+
+/// Reads a link's six dofs and its section.
+KOKKOS_INLINE_FUNCTION void
+gatherLink(int k, const Kokkos::View<int* [2], DeviceType>& nodes,
+           const Kokkos::View<double* [6], DeviceType>& sections,
+           const Kokkos::View<const double**, Kokkos::LayoutLeft, DeviceType>& x, double d[6],
+           LinkSection& section) {
+  for (int a = 0; a < 2; ++a)
+    for (int i = 0; i < 3; ++i)
+      d[3 * a + i] = x(3 * nodes(k, a) + i, 0);
+  section = {sections(k, 0), sections(k, 1), sections(k, 2),
+             sections(k, 3), sections(k, 4), sections(k, 5)};
+}
+
+} // namespace
+
+double LinkSystem::internalForce(const Vector& d, Vector& force) const {
+  gather(d);
+  force.putScalar(0.0);
+  const auto nodes = linkNodes_;
+  const auto sections = linkSection_;
+  const auto intact = linkIntact_;
+  const auto counts = linkCountsEnergy_;
+  const int numOwned = numOwnedNodes_;
+  double energy = 0.0;
+  {
+    const auto x = overlapDisplacement_->getLocalViewDevice(Tpetra::Access::ReadOnly);
+    const auto f = force.getLocalViewDevice(Tpetra::Access::ReadWrite);
+    Kokkos::parallel_reduce(
+        "link forces", Kokkos::RangePolicy<ExecutionSpace>(0, nodes.extent(0)),
+        KOKKOS_LAMBDA(const int k, double& sum) {
+          if (!intact(k))
+            return;
+          double dofs[6], local[6];
+          LinkSection section;
+          gatherLink(k, nodes, sections, x, dofs, section);
+          const double w = linkForce(section, dofs, local);
+          if (counts(k))
+            sum += w;
+          for (int a = 0; a < 2; ++a) {
+            const int node = nodes(k, a);
+            if (node >= numOwned)
+              continue;
+            for (int i = 0; i < 3; ++i)
+              Kokkos::atomic_add(&f(3 * node + i, 0), local[3 * a + i]);
+          }
+        },
+        energy);
+  }
+  double total = 0.0;
+  Teuchos::reduceAll(*comm_, Teuchos::REDUCE_SUM, 1, &energy, &total);
+  return total;
+}
+
+double LinkSystem::internalForceAndTangent(const Vector& d, Vector& force,
+                                           CrsMatrix& tangent) const {
+  gather(d);
+  force.putScalar(0.0);
+  tangent.resumeFill();
+  tangent.setAllToScalar(0.0);
+  const auto nodes = linkNodes_;
+  const auto sections = linkSection_;
+  const auto intact = linkIntact_;
+  const auto counts = linkCountsEnergy_;
+  const auto constrained = dofConstrained_;
+  const int numOwned = numOwnedNodes_;
+  double energy = 0.0;
+  {
+    const auto x = overlapDisplacement_->getLocalViewDevice(Tpetra::Access::ReadOnly);
+    const auto f = force.getLocalViewDevice(Tpetra::Access::ReadWrite);
+    const auto K = tangent.getLocalMatrixDevice();
+    Kokkos::parallel_reduce(
+        "link forces and tangents", Kokkos::RangePolicy<ExecutionSpace>(0, nodes.extent(0)),
+        KOKKOS_LAMBDA(const int k, double& sum) {
+          if (!intact(k))
+            return;
+          double dofs[6], local[6], stiffness[36];
+          LinkSection section;
+          gatherLink(k, nodes, sections, x, dofs, section);
+          const double w = linkForceAndTangent(section, dofs, local, stiffness);
+          if (counts(k))
+            sum += w;
+          int columns[6];
+          for (int b = 0; b < 2; ++b)
+            for (int j = 0; j < 3; ++j)
+              columns[3 * b + j] = 3 * nodes(k, b) + j;
+          for (int a = 0; a < 2; ++a) {
+            const int node = nodes(k, a);
+            if (node >= numOwned)
+              continue;
+            for (int i = 0; i < 3; ++i) {
+              const int row = 3 * node + i;
+              Kokkos::atomic_add(&f(row, 0), local[3 * a + i]);
+              if (constrained(row))
+                continue;
+              for (int c = 0; c < 6; ++c) {
+                if (constrained(columns[c]))
+                  continue;
+                K.sumIntoValues(row, &columns[c], 1, &stiffness[6 * (3 * a + i) + c], false, true);
+              }
+            }
+          }
+        },
+        energy);
+    const auto rows = ownedConstrainedDofs_;
+    const double diagonal = constrainedDiagonal_;
+    Kokkos::parallel_for(
+        "constrained diagonal", Kokkos::RangePolicy<ExecutionSpace>(0, rows.extent(0)),
+        KOKKOS_LAMBDA(const int r) {
+          const int row = rows(r);
+          K.sumIntoValues(row, &row, 1, &diagonal, false, true);
+        });
+  }
+  tangent.fillComplete();
+  double total = 0.0;
+  Teuchos::reduceAll(*comm_, Teuchos::REDUCE_SUM, 1, &energy, &total);
+  return total;
+}
+
+} // namespace fracsim

@@ -1,0 +1,297 @@
+// Newton through NOX on a Thyra model evaluator over Tpetra, linear solves through Stratimikos.
+// The only translation unit that sees Thyra, NOX and Stratimikos (they are heavy to compile).
+
+#include "fracsim/solvers/nonlinear_solver.hpp"
+
+#include "fracsim/input_error.hpp"
+#include "fracsim/io/parameters.hpp"
+
+#include <NOX_Observer.hpp>
+#include <NOX_Solver_Factory.H>
+#include <NOX_Solver_Generic.H>
+#include <NOX_StatusTest_Combo.H>
+#include <NOX_StatusTest_Factory.H>
+#include <NOX_StatusTest_FiniteValue.H>
+#include <NOX_StatusTest_MaxIters.H>
+#include <NOX_StatusTest_NormF.H>
+#include <NOX_StatusTest_NormWRMS.H>
+#include <NOX_Thyra.H>
+#include <Stratimikos_DefaultLinearSolverBuilder.hpp>
+#include <Stratimikos_MueLuHelpers.hpp>
+#include <Teuchos_AbstractFactoryStd.hpp>
+#include <Thyra_Ifpack2PreconditionerFactory.hpp>
+#include <Thyra_LinearOpWithSolveFactoryHelpers.hpp>
+#include <Thyra_StateFuncModelEvaluatorBase.hpp>
+#include <Thyra_TpetraLinearOp.hpp>
+#include <Thyra_TpetraThyraWrappers.hpp>
+
+namespace fracsim {
+
+void declareNewtonParameters(Teuchos::ParameterList& list) {
+  declareDouble(list, "Nonlinear Relative Tolerance", 1e-10,
+                "Newton converges when ||r|| <= this * ||r0|| (two-norm of the residual)",
+                positive());
+  declareDouble(list, "Nonlinear Absolute Tolerance", 1e-8, "... or when ||r|| <= this [N]",
+                positive());
+  declareDouble(list, "Nonlinear Update Tolerance", 1e-12,
+                "... or when the Newton update is this small relative to the solution (weighted "
+                "RMS, 1e-14 m or rad absolute floor)",
+                positive());
+  declareInt(list, "Maximum Nonlinear Iterations", 25,
+             "Newton iterations before a step is declared failed", closed(1, 1000));
+}
+
+NewtonSettings readNewtonSettings(const Teuchos::ParameterList& list) {
+  return {list.get<double>("Nonlinear Relative Tolerance"),
+          list.get<double>("Nonlinear Absolute Tolerance"),
+          list.get<double>("Nonlinear Update Tolerance"),
+          list.get<int>("Maximum Nonlinear Iterations")};
+}
+
+namespace {
+
+using Extraction =
+    Thyra::TpetraOperatorVectorExtraction<double, LocalOrdinal, GlobalOrdinal, Map::node_type>;
+
+/// The nonlinear system of one step as Thyra sees it: x -> f(x) and W = df/dx on the owned dofs.
+class LatticeModelEvaluator : public Thyra::StateFuncModelEvaluatorBase<double> {
+public:
+  LatticeModelEvaluator(const LinkSystem& system,
+                        Teuchos::RCP<const Thyra::LinearOpWithSolveFactoryBase<double>> factory)
+      : system_(system), factory_(std::move(factory)),
+        space_(Thyra::createVectorSpace<double>(system.ownedMap())),
+        scratch_(Teuchos::rcp(new Vector(system.ownedMap()))) {
+    Thyra::ModelEvaluatorBase::InArgsSetup<double> in;
+    in.setModelEvalDescription("fracsim lattice step");
+    in.setSupports(Thyra::ModelEvaluatorBase::IN_ARG_x);
+    prototypeInArgs_ = in;
+    Thyra::ModelEvaluatorBase::OutArgsSetup<double> out;
+    out.setModelEvalDescription("fracsim lattice step");
+    out.setSupports(Thyra::ModelEvaluatorBase::OUT_ARG_f);
+    out.setSupports(Thyra::ModelEvaluatorBase::OUT_ARG_W_op);
+    prototypeOutArgs_ = out;
+    nominal_ = prototypeInArgs_;
+  }
+
+  /// Binds the problem, the prescribed values and the initial guess of the next solve.
+  void bind(NonlinearProblem* problem, const Vector* prescribed,
+            const Teuchos::RCP<Thyra::VectorBase<double>>& guess) {
+    problem_ = problem;
+    prescribed_ = prescribed;
+    nominal_ = prototypeInArgs_;
+    nominal_.set_x(guess);
+  }
+
+  void setConstrainedRows(std::vector<int> rows) { constrainedRows_ = std::move(rows); }
+
+  Teuchos::RCP<const Thyra::VectorSpaceBase<double>> get_x_space() const override { return space_; }
+  Teuchos::RCP<const Thyra::VectorSpaceBase<double>> get_f_space() const override { return space_; }
+  Thyra::ModelEvaluatorBase::InArgs<double> getNominalValues() const override { return nominal_; }
+  Thyra::ModelEvaluatorBase::InArgs<double> createInArgs() const override {
+    return prototypeInArgs_;
+  }
+  Teuchos::RCP<Thyra::LinearOpBase<double>> create_W_op() const override {
+    return Thyra::tpetraLinearOp<double, LocalOrdinal, GlobalOrdinal, Map::node_type>(
+        space_, space_, system_.createMatrix());
+  }
+  Teuchos::RCP<const Thyra::LinearOpWithSolveFactoryBase<double>> get_W_factory() const override {
+    return factory_;
+  }
+
+private:
+  Thyra::ModelEvaluatorBase::OutArgs<double> createOutArgsImpl() const override {
+    return prototypeOutArgs_;
+  }
+
+  void evalModelImpl(const Thyra::ModelEvaluatorBase::InArgs<double>& inArgs,
+                     const Thyra::ModelEvaluatorBase::OutArgs<double>& outArgs) const override {
+    const auto x = Extraction::getConstTpetraVector(inArgs.get_x());
+    const auto fOut = outArgs.get_f();
+    const auto wOut = outArgs.get_W_op();
+    const Teuchos::RCP<Vector> f =
+        fOut != Teuchos::null ? Extraction::getTpetraVector(fOut) : scratch_;
+    CrsMatrix* jacobian = nullptr;
+    if (wOut != Teuchos::null) {
+      const auto op = Extraction::getTpetraOperator(wOut);
+      jacobian = dynamic_cast<CrsMatrix*>(op.get());
+      TEUCHOS_TEST_FOR_EXCEPTION(jacobian == nullptr, std::logic_error, "W is not a CrsMatrix");
+    }
+    problem_->evaluate(*x, *f, jacobian);
+    const double scale = system_.typicalStiffness();
+    const auto fv = f->getLocalViewHost(Tpetra::Access::ReadWrite);
+    const auto xv = x->getLocalViewHost(Tpetra::Access::ReadOnly);
+    const auto pv = prescribed_->getLocalViewHost(Tpetra::Access::ReadOnly);
+    for (int row : constrainedRows_)
+      fv(row, 0) = scale * (xv(row, 0) - pv(row, 0));
+  }
+
+  const LinkSystem& system_;
+  Teuchos::RCP<const Thyra::LinearOpWithSolveFactoryBase<double>> factory_;
+  Teuchos::RCP<const Thyra::VectorSpaceBase<double>> space_;
+  Teuchos::RCP<Vector> scratch_;
+  Thyra::ModelEvaluatorBase::InArgs<double> prototypeInArgs_, nominal_;
+  Thyra::ModelEvaluatorBase::OutArgs<double> prototypeOutArgs_;
+  NonlinearProblem* problem_ = nullptr;
+  const Vector* prescribed_ = nullptr;
+  std::vector<int> constrainedRows_;
+};
+
+/// Records ||r|| at the start and after each Newton iteration, and ||dx|| of each update.
+class ConvergenceHistory : public NOX::Observer {
+public:
+  explicit ConvergenceHistory(SolveReport& report) : report_(report) {}
+  void runPreSolve(const NOX::Solver::Generic& solver) override {
+    report_.residualNorms = {solver.getSolutionGroup().getNormF()};
+    report_.updateNorms.clear();
+  }
+  void runPreSolutionUpdate(const NOX::Abstract::Vector& update,
+                            const NOX::Solver::Generic& /*solver*/) override {
+    report_.updateNorms.push_back(update.norm());
+  }
+  void runPostIterate(const NOX::Solver::Generic& solver) override {
+    report_.residualNorms.push_back(solver.getSolutionGroup().getNormF());
+  }
+
+private:
+  SolveReport& report_;
+};
+
+/// Stratimikos' defaults on this stack: KLU2 on one rank; on several, where Amesos2 is wrong in
+/// Trilinos 13.2, GMRES preconditioned by block Jacobi with a KLU2 solve of each rank's block.
+Teuchos::ParameterList defaultLinearSolver(int ranks) {
+  Teuchos::ParameterList list("Linear Solver");
+  if (ranks == 1) {
+    list.set("Linear Solver Type", "Amesos2");
+    list.set("Preconditioner Type", "None");
+    return list;
+  }
+  list.set("Linear Solver Type", "Belos");
+  auto& belos = list.sublist("Linear Solver Types").sublist("Belos");
+  belos.set("Solver Type", "Pseudo Block GMRES");
+  auto& gmres = belos.sublist("Solver Types").sublist("Pseudo Block GMRES");
+  gmres.set("Maximum Iterations", 1000);
+  gmres.set("Num Blocks", 200);
+  gmres.set("Convergence Tolerance", 1e-9);
+  list.set("Preconditioner Type", "Ifpack2");
+  auto& ifpack2 = list.sublist("Preconditioner Types").sublist("Ifpack2");
+  ifpack2.set("Prec Type", "AMESOS2");
+  ifpack2.sublist("Ifpack2 Settings").sublist("Amesos2");
+  return list;
+}
+
+} // namespace
+
+struct NonlinearSolver::Impl {
+  const LinkSystem& system;
+  Teuchos::ParameterList noxParameters;
+  Teuchos::ParameterList statusTests;
+  bool userStatusTests = false;
+  Teuchos::ParameterList linearParameters;
+  NewtonSettings settings;
+  Teuchos::RCP<LatticeModelEvaluator> model;
+
+  explicit Impl(const LinkSystem& s) : system(s) {}
+};
+
+NonlinearSolver::NonlinearSolver(const LinkSystem& system, const Teuchos::ParameterList& nonlinear,
+                                 const Teuchos::ParameterList& linear,
+                                 const NewtonSettings& settings, const std::string& path)
+    : impl_(std::make_unique<Impl>(system)) {
+  Impl& s = *impl_;
+  s.settings = settings;
+  const int ranks = system.comm()->getSize();
+  s.linearParameters = linear.numParams() > 0 ? linear : defaultLinearSolver(ranks);
+  s.linearParameters.setName("Linear Solver");
+  if (ranks > 1 && s.linearParameters.get<std::string>("Linear Solver Type", "") == "Amesos2")
+    throw InputError(path + "/Linear Solver/Linear Solver Type: Amesos2 gives wrong solutions on "
+                            "more than one MPI rank in Trilinos 13.2; use \"Belos\" (see README)");
+
+  Stratimikos::DefaultLinearSolverBuilder builder;
+  builder.setPreconditioningStrategyFactory(
+      Teuchos::abstractFactoryStd<Thyra::PreconditionerFactoryBase<double>,
+                                  Thyra::Ifpack2PreconditionerFactory<CrsMatrix>>(),
+      "Ifpack2");
+  Stratimikos::enableMueLu<LocalOrdinal, GlobalOrdinal, Map::node_type>(builder);
+  try {
+    builder.setParameterList(Teuchos::rcp(new Teuchos::ParameterList(s.linearParameters)));
+  } catch (const std::exception& e) {
+    throw InputError(path + "/Linear Solver: Stratimikos rejects it: " + e.what());
+  }
+  s.linearParameters = *builder.getParameterList();
+  auto factory = Thyra::createLinearSolveStrategy(builder);
+  s.model = Teuchos::rcp(new LatticeModelEvaluator(system, factory));
+
+  s.noxParameters = nonlinear;
+  s.noxParameters.setName("Nonlinear Solver");
+  if (s.noxParameters.isSublist("Status Tests")) {
+    s.statusTests = s.noxParameters.sublist("Status Tests");
+    s.userStatusTests = true;
+    s.noxParameters.remove("Status Tests");
+  }
+  Teuchos::ParameterList defaults;
+  defaults.set("Nonlinear Solver", "Line Search Based");
+  defaults.sublist("Line Search").set("Method", "Full Step");
+  defaults.sublist("Direction").set("Method", "Newton");
+  defaults.sublist("Direction").sublist("Newton").set("Forcing Term Method", "Constant");
+  defaults.sublist("Direction").sublist("Newton").sublist("Linear Solver").set("Tolerance", 1e-9);
+  defaults.sublist("Printing").set("Output Information", 0);
+  s.noxParameters.setParametersNotAlreadySet(defaults);
+}
+
+NonlinearSolver::~NonlinearSolver() = default;
+
+void NonlinearSolver::setConstrainedDofs(const std::vector<char>& constrained) {
+  std::vector<int> rows;
+  const auto& nodes = impl_->system.ownedNodes();
+  for (std::size_t i = 0; i < nodes.size(); ++i)
+    for (int d = 0; d < 3; ++d)
+      if (constrained[3 * static_cast<std::size_t>(nodes[i]) + d])
+        rows.push_back(static_cast<int>(3 * i + d));
+  impl_->model->setConstrainedRows(std::move(rows));
+}
+
+SolveReport NonlinearSolver::solve(NonlinearProblem& problem, Vector& x, const Vector& prescribed) {
+  Impl& s = *impl_;
+  const auto thyraX = Thyra::createVector(Teuchos::rcpFromRef(x));
+  s.model->bind(&problem, &prescribed, thyraX);
+  NOX::Thyra::Vector guess(thyraX);
+  auto group = Teuchos::rcp(new NOX::Thyra::Group(guess, s.model));
+
+  Teuchos::RCP<NOX::StatusTest::Generic> tests;
+  if (s.userStatusTests) {
+    NOX::Utils utils(s.noxParameters.sublist("Printing"));
+    tests = NOX::StatusTest::buildStatusTests(s.statusTests, utils);
+  } else {
+    auto converged = Teuchos::rcp(new NOX::StatusTest::Combo(NOX::StatusTest::Combo::OR));
+    converged->addStatusTest(Teuchos::rcp(new NOX::StatusTest::NormF(
+        *group, s.settings.relativeTolerance, NOX::StatusTest::NormF::Unscaled)));
+    converged->addStatusTest(Teuchos::rcp(new NOX::StatusTest::NormF(
+        s.settings.absoluteTolerance, NOX::StatusTest::NormF::Unscaled)));
+    converged->addStatusTest(
+        Teuchos::rcp(new NOX::StatusTest::NormWRMS(s.settings.updateTolerance, 1e-14)));
+    auto all = Teuchos::rcp(new NOX::StatusTest::Combo(NOX::StatusTest::Combo::OR));
+    all->addStatusTest(Teuchos::rcp(new NOX::StatusTest::FiniteValue));
+    all->addStatusTest(converged);
+    all->addStatusTest(Teuchos::rcp(new NOX::StatusTest::MaxIters(s.settings.maxIterations)));
+    tests = all;
+  }
+  SolveReport report;
+  auto parameters = Teuchos::rcp(new Teuchos::ParameterList(s.noxParameters));
+  parameters->sublist("Solver Options")
+      .set<Teuchos::RCP<NOX::Observer>>("Observer", Teuchos::rcp(new ConvergenceHistory(report)));
+  auto solver = NOX::Solver::buildSolver(group, tests, parameters);
+  const NOX::StatusTest::StatusType status = solver->solve();
+
+  const auto& solution = dynamic_cast<const NOX::Thyra::Vector&>(solver->getSolutionGroup().getX());
+  const auto result = Extraction::getConstTpetraVector(solution.getThyraRCPVector());
+  x.update(1.0, *result, 0.0);
+  report.converged = status == NOX::StatusTest::Converged;
+  report.iterations = solver->getNumIterations();
+  return report;
+}
+
+const Teuchos::ParameterList& NonlinearSolver::linearSolverParameters() const {
+  return impl_->linearParameters;
+}
+
+} // namespace fracsim
