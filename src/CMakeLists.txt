@@ -16,6 +16,7 @@ add_library(fracsim_core SHARED
   io/output_directory.cpp
   io/output_settings.cpp
   io/parameters.cpp
+  io/run_output.cpp
   loads/conditions.cpp
   loads/region.cpp
   loads/time_function.cpp
@@ -27,6 +28,7 @@ add_library(fracsim_core SHARED
   solvers/nonlinear_solver.cpp
   solvers/static_problem.cpp
   time/integrator_parameters.cpp
+  time/static_integrator.cpp
 )
 target_include_directories(fracsim_core PUBLIC ${PROJECT_SOURCE_DIR}/include)
 target_link_libraries(fracsim_core

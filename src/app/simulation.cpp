@@ -7,10 +7,17 @@
 #include "fracsim/io/input_deck.hpp"
 #include "fracsim/io/output_directory.hpp"
 #include "fracsim/io/parameters.hpp"
+#include "fracsim/io/run_output.hpp"
+#include "fracsim/parallel/link_system.hpp"
 #include "fracsim/parallel/partition.hpp"
+#include "fracsim/registry.hpp"
+#include "fracsim/time/integrator.hpp"
+
+#include <Teuchos_DefaultMpiComm.hpp>
 
 #include <Teuchos_CommandLineProcessor.hpp>
 
+#include <algorithm>
 #include <chrono>
 #include <filesystem>
 #include <iostream>
@@ -35,55 +42,34 @@ Model setUpModel(Teuchos::ParameterList deck, const std::string& deckDirectory) 
 
 namespace {
 
-/// The velocities of the initial conditions (later conditions override earlier ones), u v psi
-/// per node.
-std::vector<double> initialVelocity(const Model& model) {
-  std::vector<double> velocity(3 * static_cast<std::size_t>(model.lattice.numNodes()), 0.0);
+/// The velocities of the initial conditions (later conditions override earlier ones) on the
+/// owned nodes, 3 per node.
+std::vector<double> initialVelocity(const Model& model, const std::vector<int>& ownedNodes) {
+  std::vector<double> velocity(3 * ownedNodes.size(), 0.0);
   for (const auto& initial : model.conditions.initialVelocities)
-    for (int node : initial.nodes)
-      for (int d = 0; d < 3; ++d)
-        velocity[3 * node + d] = initial.velocity[d];
+    for (std::size_t i = 0; i < ownedNodes.size(); ++i)
+      if (std::binary_search(initial.nodes.begin(), initial.nodes.end(), ownedNodes[i]))
+        for (int d = 0; d < 3; ++d)
+          velocity[3 * i + d] = initial.velocity[d];
   return velocity;
 }
 
-/// Writes the state at t = 0: fields, the first energy and tracked rows, and the link table.
-void writeInitialState(const Model& model, const OutputDirectory& directory, MPI_Comm comm) {
-  int rank = 0, size = 1;
-  MPI_Comm_rank(comm, &rank);
-  MPI_Comm_size(comm, &size);
-  const Lattice& lattice = model.lattice;
-  const auto ownedNodes = blockOfNodes(lattice.numNodes(), rank, size);
-  const auto ownedLinks = linksOfOwnedNodes(lattice, ownedNodes);
-  const auto velocity = initialVelocity(model);
-
-  FieldStep step;
-  step.time = 0.0;
-  step.displacement.assign(3 * ownedNodes.size(), 0.0);
-  step.damage.assign(ownedNodes.size(), 0.0);
-  step.linkBroken.assign(ownedLinks.size(), 0);
-  for (int node : ownedNodes)
-    step.velocity.insert(step.velocity.end(), velocity.begin() + 3 * node,
-                         velocity.begin() + 3 * node + 3);
-  FieldWriter fields(comm, directory.file("fields.h5"), directory.file("fields.xdmf"), lattice,
-                     ownedNodes, ownedLinks);
-  fields.write(step);
-
-  EnergyTerms energy;
-  for (int c = 0; c < lattice.numNodes(); ++c) {
-    const double* v = &velocity[3 * c];
-    energy.kinetic += 0.5 * (lattice.mass[c] * (v[0] * v[0] + v[1] * v[1]) +
-                             lattice.rotaryInertia[c] * v[2] * v[2]);
+/// Writes the state at t = 0 for a scheme that is not implemented yet.
+void writeInitialState(const Model& model, RunOutput& output, const std::vector<int>& ownedNodes,
+                       MPI_Comm comm) {
+  const auto velocity = initialVelocity(model, ownedNodes);
+  const std::vector<double> displacement(3 * ownedNodes.size(), 0.0);
+  StepState state;
+  state.displacement = &displacement;
+  state.velocity = &velocity;
+  for (std::size_t i = 0; i < ownedNodes.size(); ++i) {
+    const double* v = &velocity[3 * i];
+    const int c = ownedNodes[i];
+    state.energy.kinetic += 0.5 * (model.lattice.mass[c] * (v[0] * v[0] + v[1] * v[1]) +
+                                   model.lattice.rotaryInertia[c] * v[2] * v[2]);
   }
-  EnergyHistory(directory.file("energy.csv"), rank == 0).write(0.0, energy);
-  TrackedHistory tracked(directory.file("tracked.csv"), rank == 0);
-  for (int node : model.output.trackedNodes)
-    tracked.write(0.0, node, 0.0, 0.0, 0.0);
-  if (rank == 0) {
-    writeLinkStates(directory.file("links.csv"), lattice,
-                    std::vector<int>(static_cast<std::size_t>(lattice.numLinks()), 0),
-                    std::vector<double>(static_cast<std::size_t>(lattice.numLinks()), 0.0));
-    writeDeckFile(model.deck, directory.file("deck.xml"));
-  }
+  MPI_Allreduce(MPI_IN_PLACE, &state.energy.kinetic, 1, MPI_DOUBLE, MPI_SUM, comm);
+  output.write(state);
 }
 
 int rankOf(MPI_Comm comm) {
@@ -108,12 +94,33 @@ int runDeck(const std::string& deckPath, MPI_Comm comm, std::ostream& log) {
         << model.deck.sublist("Geometry").get<std::string>("Type") << " geometry, built in "
         << setUpSeconds << " s)\n";
 
+  const auto teuchosComm = Teuchos::rcp(new Teuchos::MpiComm<int>(comm));
+  const auto owner = coordinateBisection(model.lattice, teuchosComm->getSize());
+  LinkSystem system(model.lattice, model.material, owner, teuchosComm);
+  const auto integrator = Registry<Integrator>::instance().create(model.time.type);
+
   OutputDirectory directory(model.output.directory, kDeckRoot + "/Output/Directory", comm);
-  writeInitialState(model, directory, comm);
+  if (root)
+    writeDeckFile(model.deck, directory.file("deck.xml"));
+  RunOutput output(model, directory, system.ownedNodes(), system.ownedLinks(), comm);
+  const std::vector<char> intact(static_cast<std::size_t>(model.lattice.numLinks()), 0);
+  const std::vector<double> never(intact.size(), 0.0);
+  if (!integrator) {
+    writeInitialState(model, output, system.ownedNodes(), comm);
+    output.finish(intact, never);
+    directory.commit();
+    if (root)
+      log << "fracsim: wrote the lattice and the state at t = 0 to " << directory.directory()
+          << "/\nfracsim: the " << model.time.type
+          << " scheme is not implemented yet, so no time step was taken\n";
+    return 0;
+  }
+  IntegratorContext context{model, system, output, log};
+  integrator->run(context);
+  output.finish(intact, never);
   directory.commit();
   if (root)
-    log << "fracsim: wrote the lattice and the state at t = 0 to " << directory.directory() << "/\n"
-        << "fracsim: the time integrators are not implemented yet, so no time step was taken\n";
+    log << "fracsim: wrote the results to " << directory.directory() << "/\n";
   return 0;
 }
 

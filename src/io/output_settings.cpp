@@ -2,6 +2,7 @@
 
 #include "fracsim/input_error.hpp"
 #include "fracsim/io/parameters.hpp"
+#include "fracsim/loads/region.hpp"
 
 namespace fracsim {
 
@@ -17,13 +18,21 @@ Teuchos::ParameterList outputValidParameters() {
                   nonNegative());
   declareDoubleArray(list, "Snapshot Times", {}, "Times of the crack-pattern pictures [s]",
                      nonNegative(), 0, ArrayShape::Increasing);
+  Teuchos::ParameterList& history = list.sublist(
+      "Force Displacement", false,
+      "force_displacement.csv: time, the mean u, v, psi of the selected nodes and the sum of "
+      "the internal (link) forces on them; leave Region and Node IDs out for no such file");
+  declareRegionParameters(history);
   return list;
 }
 
 OutputSettings readOutputSettings(const Teuchos::ParameterList& list, const Lattice& lattice,
                                   const std::string& path) {
-  OutputSettings settings{list.get<std::string>("Directory"), list.get<int>("Interval"),
-                          intArray(list, "Tracked Nodes"), doubleArray(list, "Snapshot Times")};
+  OutputSettings settings{list.get<std::string>("Directory"),
+                          list.get<int>("Interval"),
+                          intArray(list, "Tracked Nodes"),
+                          doubleArray(list, "Snapshot Times"),
+                          {}};
   if (settings.directory.empty())
     throw InputError(path + "/Directory: must not be empty");
   for (int node : settings.trackedNodes)
@@ -31,6 +40,11 @@ OutputSettings readOutputSettings(const Teuchos::ParameterList& list, const Latt
       throw InputError(path + "/Tracked Nodes: node " + std::to_string(node) +
                        " does not exist (ids run 0.." + std::to_string(lattice.numNodes() - 1) +
                        ")");
+  const auto& history = list.sublist("Force Displacement");
+  if (history.isParameter("Region") || history.isParameter("Node IDs")) {
+    const std::string where = path + "/Force Displacement";
+    settings.forceDisplacementNodes = selectNodes(readRegion(history, where), lattice, where);
+  }
   return settings;
 }
 

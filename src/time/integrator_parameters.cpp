@@ -2,7 +2,9 @@
 
 #include "fracsim/input_error.hpp"
 #include "fracsim/io/parameters.hpp"
+#include "fracsim/registry.hpp"
 #include "fracsim/solvers/nonlinear_solver.hpp"
+#include "fracsim/time/integrator.hpp"
 
 #include <sstream>
 
@@ -48,10 +50,10 @@ Teuchos::ParameterList timeIntegratorValidParameters() {
                 "Stress Averaged: energy decays for nonlinear beams; Force Averaged: the paper's "
                 "literal variant, for comparison");
 
-  Teuchos::ParameterList& statics = list.sublist("Static", false, "Quasi-static load stepping");
-  declareInt(statics, "Load Steps", 10,
-             "Increments from t = 0 to Final Time; loads are evaluated at these pseudo-times",
-             closed(1, 1.0e9));
+  // A registered scheme declares its own sublist (replacing the planned one above).
+  const auto& registry = Registry<Integrator>::instance();
+  for (const auto& name : registry.names())
+    list.set(name, registry.create(name)->validParameters());
 
   list.sublist("Nonlinear Solver", false,
                "A NOX parameter list, passed to NOX as it is (default: \"Line Search Based\" "

@@ -16,13 +16,14 @@ struct OutputSettings {
   int interval = 100;                ///< steps between field outputs
   std::vector<int> trackedNodes;     ///< node ids written to tracked.csv
   std::vector<double> snapshotTimes; ///< times of crack-pattern pictures [s]
+  std::vector<int> forceDisplacementNodes; ///< the region of force_displacement.csv (empty: none)
 };
 
 /// The valid Output list.
 Teuchos::ParameterList outputValidParameters();
 
 /// The settings of a validated Output list; InputError naming `path` when a tracked node does
-/// not exist in `lattice`.
+/// not exist in `lattice` or the force-displacement region selects no cell.
 OutputSettings readOutputSettings(const Teuchos::ParameterList& list, const Lattice& lattice,
                                   const std::string& path);
 

@@ -1,6 +1,7 @@
 #pragma once
-// The Time Integrator list (MODEL.md section 5, INPUT.md). Each scheme's sublist is declared
-// here until the schemes land as registered strategy classes that declare their own.
+// The Time Integrator list (MODEL.md section 5, INPUT.md): the settings every scheme shares, and
+// one sublist per scheme. Registered schemes (time/integrator.hpp) declare their own sublist;
+// the schemes still to come are declared here so that decks validate already.
 
 #include <Teuchos_ParameterList.hpp>
 

@@ -1,0 +1,51 @@
+#pragma once
+// Everything a run writes at its output steps (fields, energy, tracked nodes, force-displacement)
+// and at its end (link states), from the state each rank owns. Collective calls.
+
+#include "fracsim/io/field_writer.hpp"
+#include "fracsim/io/histories.hpp"
+
+#include <mpi.h>
+
+#include <memory>
+#include <vector>
+
+namespace fracsim {
+
+struct Model;
+class OutputDirectory;
+
+/// The state of one output step, on this rank's owned nodes (3 values per node, in the owned
+/// order given to RunOutput) and over all links.
+struct StepState {
+  double time = 0.0;
+  const std::vector<double>* displacement = nullptr;  ///< u, v, psi [m, m, rad]
+  const std::vector<double>* velocity = nullptr;      ///< vx, vy, omega; nullptr: at rest
+  const std::vector<double>* internalForce = nullptr; ///< F_int [N, N, N m]; nullptr: zero
+  const std::vector<char>* linkBroken = nullptr;      ///< per global link; nullptr: all intact
+  EnergyTerms energy;
+};
+
+/// The output files of one run in its staging directory.
+class RunOutput {
+public:
+  RunOutput(const Model& model, const OutputDirectory& directory,
+            const std::vector<int>& ownedNodes, const std::vector<int>& ownedLinks, MPI_Comm comm);
+  ~RunOutput();
+  RunOutput(const RunOutput&) = delete;
+  RunOutput& operator=(const RunOutput&) = delete;
+
+  /// Appends one output step to fields.h5/.xdmf, energy.csv, tracked.csv and, when the deck
+  /// asks for it, force_displacement.csv.
+  void write(const StepState& state);
+
+  /// Writes links.csv: which links broke and when (break times per global link, ignored for
+  /// intact links).
+  void finish(const std::vector<char>& broken, const std::vector<double>& breakTime);
+
+private:
+  struct Impl;
+  std::unique_ptr<Impl> impl_;
+};
+
+} // namespace fracsim

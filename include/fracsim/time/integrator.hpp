@@ -1,0 +1,44 @@
+#pragma once
+// The time-integrator strategy: one class per scheme, registered under its Time Integrator/Type
+// name (Registrar<Integrator, Scheme>), configured by its own sublist.
+
+#include <Teuchos_ParameterList.hpp>
+
+#include <iosfwd>
+#include <stdexcept>
+
+namespace fracsim {
+
+struct Model;
+class LinkSystem;
+class RunOutput;
+
+/// A run that could not be completed (a step whose nonlinear solve failed, ...): the message
+/// says which step and why. The outputs written so far are kept in DIRECTORY.failed.
+class SolutionError : public std::runtime_error {
+public:
+  using std::runtime_error::runtime_error;
+};
+
+/// What a scheme works on during a run.
+struct IntegratorContext {
+  const Model& model;
+  LinkSystem& system;
+  RunOutput& output;
+  std::ostream& log; ///< progress messages (rank 0 writes)
+};
+
+/// A time-stepping scheme.
+class Integrator {
+public:
+  virtual ~Integrator() = default;
+
+  /// The scheme's sublist Time Integrator/<Type>: defaults, validators, documentation.
+  virtual Teuchos::ParameterList validParameters() const = 0;
+
+  /// Runs from t = 0 to Final Time, writing every output step; throws SolutionError when a
+  /// step cannot be completed.
+  virtual void run(IntegratorContext& context) = 0;
+};
+
+} // namespace fracsim

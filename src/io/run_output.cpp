@@ -1,0 +1,131 @@
+#include "fracsim/io/run_output.hpp"
+
+#include "fracsim/app/simulation.hpp"
+#include "fracsim/io/output_directory.hpp"
+
+#include <algorithm>
+
+namespace fracsim {
+
+namespace {
+
+/// Index of each global node in `nodes`, or -1.
+std::vector<int> positions(const std::vector<int>& nodes, int numNodes) {
+  std::vector<int> position(static_cast<std::size_t>(numNodes), -1);
+  for (std::size_t i = 0; i < nodes.size(); ++i)
+    position[nodes[i]] = static_cast<int>(i);
+  return position;
+}
+
+} // namespace
+
+struct RunOutput::Impl {
+  const Model& model;
+  MPI_Comm comm;
+  int rank = 0;
+  std::vector<int> ownedNodes, ownedLinks, ownedPosition;
+  std::vector<int> degree; ///< links per node, for the damage field
+  FieldWriter fields;
+  EnergyHistory energy;
+  TrackedHistory tracked;
+  std::unique_ptr<CsvFile> forceDisplacement;
+  std::string linksPath;
+
+  Impl(const Model& m, const OutputDirectory& directory, const std::vector<int>& nodes,
+       const std::vector<int>& links, MPI_Comm c, int r)
+      : model(m), comm(c), rank(r), ownedNodes(nodes), ownedLinks(links),
+        ownedPosition(positions(nodes, m.lattice.numNodes())),
+        degree(static_cast<std::size_t>(m.lattice.numNodes()), 0),
+        fields(c, directory.file("fields.h5"), directory.file("fields.xdmf"), m.lattice, nodes,
+               links),
+        energy(directory.file("energy.csv"), r == 0),
+        tracked(directory.file("tracked.csv"), r == 0), linksPath(directory.file("links.csv")) {
+    for (int k = 0; k < m.lattice.numLinks(); ++k) {
+      ++degree[m.lattice.linkNode1[k]];
+      ++degree[m.lattice.linkNode2[k]];
+    }
+    if (!m.output.forceDisplacementNodes.empty())
+      forceDisplacement = std::make_unique<CsvFile>(directory.file("force_displacement.csv"),
+                                                    "time,u,v,psi,fx,fy,moment", r == 0);
+  }
+
+  /// Sums per-node values of `source` (3 per owned node) over `nodes` across the ranks; with
+  /// `each`, keeps the nodes apart (3 values per node) instead of summing them.
+  std::vector<double> collect(const std::vector<double>* source, const std::vector<int>& nodes,
+                              bool each) const {
+    std::vector<double> values(each ? 3 * nodes.size() : 3, 0.0);
+    if (source != nullptr)
+      for (std::size_t n = 0; n < nodes.size(); ++n) {
+        const int position = ownedPosition[nodes[n]];
+        if (position < 0)
+          continue;
+        for (int d = 0; d < 3; ++d)
+          values[(each ? 3 * n : 0) + d] += (*source)[3 * static_cast<std::size_t>(position) + d];
+      }
+    MPI_Allreduce(MPI_IN_PLACE, values.data(), static_cast<int>(values.size()), MPI_DOUBLE, MPI_SUM,
+                  comm);
+    return values;
+  }
+};
+
+RunOutput::RunOutput(const Model& model, const OutputDirectory& directory,
+                     const std::vector<int>& ownedNodes, const std::vector<int>& ownedLinks,
+                     MPI_Comm comm) {
+  int rank = 0;
+  MPI_Comm_rank(comm, &rank);
+  impl_ = std::make_unique<Impl>(model, directory, ownedNodes, ownedLinks, comm, rank);
+}
+
+RunOutput::~RunOutput() = default;
+
+void RunOutput::write(const StepState& state) {
+  Impl& s = *impl_;
+  const Lattice& lattice = s.model.lattice;
+  const std::size_t n = s.ownedNodes.size();
+  FieldStep step;
+  step.time = state.time;
+  step.displacement = *state.displacement;
+  step.velocity = state.velocity ? *state.velocity : std::vector<double>(3 * n, 0.0);
+  step.damage.assign(n, 0.0);
+  step.linkBroken.assign(s.ownedLinks.size(), 0);
+  if (state.linkBroken != nullptr) {
+    std::vector<int> brokenAt(static_cast<std::size_t>(lattice.numNodes()), 0);
+    for (int k = 0; k < lattice.numLinks(); ++k)
+      if ((*state.linkBroken)[k]) {
+        ++brokenAt[lattice.linkNode1[k]];
+        ++brokenAt[lattice.linkNode2[k]];
+      }
+    for (std::size_t i = 0; i < n; ++i) {
+      const int node = s.ownedNodes[i];
+      step.damage[i] = s.degree[node] ? static_cast<double>(brokenAt[node]) / s.degree[node] : 0.0;
+    }
+    for (std::size_t i = 0; i < s.ownedLinks.size(); ++i)
+      step.linkBroken[i] = (*state.linkBroken)[s.ownedLinks[i]] ? 1 : 0;
+  }
+  s.fields.write(step);
+  s.energy.write(state.time, state.energy);
+
+  const auto& trackedNodes = s.model.output.trackedNodes;
+  const auto values = s.collect(state.displacement, trackedNodes, true);
+  for (std::size_t t = 0; t < trackedNodes.size(); ++t)
+    s.tracked.write(state.time, trackedNodes[t], values[3 * t], values[3 * t + 1],
+                    values[3 * t + 2]);
+
+  if (s.forceDisplacement) {
+    const auto& nodes = s.model.output.forceDisplacementNodes;
+    const auto displacement = s.collect(state.displacement, nodes, false);
+    const auto force = s.collect(state.internalForce, nodes, false);
+    const double count = static_cast<double>(nodes.size());
+    s.forceDisplacement->row({state.time, displacement[0] / count, displacement[1] / count,
+                              displacement[2] / count, force[0], force[1], force[2]});
+  }
+}
+
+void RunOutput::finish(const std::vector<char>& broken, const std::vector<double>& breakTime) {
+  if (impl_->rank != 0)
+    return;
+  std::vector<int> flags(broken.begin(), broken.end());
+  writeLinkStates(impl_->linksPath, impl_->model.lattice, flags, breakTime);
+}
+
+} // namespace fracsim
