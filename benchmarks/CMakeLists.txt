@@ -3,3 +3,8 @@
 find_package(benchmark REQUIRED)
 add_executable(lattice_generation_benchmark lattice_generation_benchmark.cpp)
 target_link_libraries(lattice_generation_benchmark PRIVATE fracsim_core benchmark::benchmark fracsim_warnings)
+
+add_executable(assembly_benchmark assembly_benchmark.cpp)
+target_link_libraries(assembly_benchmark PRIVATE fracsim_core benchmark::benchmark fracsim_warnings
+  trilinos_stratimikos trilinos_stratimikosbelos trilinos_stratimikosamesos2
+  trilinos_ifpack2-adapters trilinos_muelu-adapters trilinos_thyratpetra)

@@ -27,7 +27,13 @@ add_library(fracsim_core SHARED
   physics/material.cpp
   solvers/nonlinear_solver.cpp
   solvers/static_problem.cpp
+  time/central_difference.cpp
+  time/dynamic_state.cpp
+  time/energy_decaying.cpp
+  time/hht_alpha.cpp
   time/integrator_parameters.cpp
+  time/newmark.cpp
+  time/newmark_family.cpp
   time/static_integrator.cpp
 )
 target_include_directories(fracsim_core PUBLIC ${PROJECT_SOURCE_DIR}/include)

@@ -112,8 +112,10 @@ struct FieldWriter::Impl {
   std::vector<int> vertexOwner;
   std::vector<Point2> vertexArm;
   std::vector<double> times;
+  std::streamoff xdmfBodyEnd = 0; ///< where the closing tags start in fields.xdmf
 
-  void writeXdmf() const;
+  /// Appends the newest step's grids to fields.xdmf and closes the file again: O(1) per step.
+  void appendXdmfStep();
 };
 
 FieldWriter::FieldWriter(MPI_Comm comm, const std::string& h5Path, const std::string& xdmfPath,
@@ -298,16 +300,22 @@ void FieldWriter::write(const FieldStep& step) {
   H5Fflush(s.file, H5F_SCOPE_GLOBAL);
   s.times.push_back(step.time);
   if (s.rank == 0)
-    s.writeXdmf();
+    s.appendXdmfStep();
 }
 
-void FieldWriter::Impl::writeXdmf() const {
+void FieldWriter::Impl::appendXdmfStep() {
+  static const std::string tail = "  </Grid>\n </Domain>\n</Xdmf>\n";
   std::ostringstream x;
   x.precision(17);
-  x << "<?xml version=\"1.0\" ?>\n<!DOCTYPE Xdmf SYSTEM \"Xdmf.dtd\" []>\n<Xdmf Version=\"2.0\">\n"
-    << " <Domain>\n  <Grid Name=\"fracsim\" GridType=\"Collection\" CollectionType=\"Temporal\">\n";
+  const std::size_t k = times.size() - 1;
+  if (k == 0)
+    x << "<?xml version=\"1.0\" ?>\n<!DOCTYPE Xdmf SYSTEM \"Xdmf.dtd\" []>\n<Xdmf "
+         "Version=\"2.0\">\n"
+      << " <Domain>\n  <Grid Name=\"fracsim\" GridType=\"Collection\" "
+         "CollectionType=\"Temporal\">\n";
   const std::string& f = h5Name;
-  for (std::size_t k = 0; k < times.size(); ++k) {
+  {
+
     char step[32];
     std::snprintf(step, sizeof step, "/step_%06zu/", k);
     const std::string g = step;
@@ -353,15 +361,18 @@ void FieldWriter::Impl::writeXdmf() const {
     }
     x << "   </Grid>\n";
   }
-  x << "  </Grid>\n </Domain>\n</Xdmf>\n";
-  const std::string temporary = xdmfPath + ".tmp";
-  {
-    std::ofstream out(temporary);
-    out << x.str();
-    if (!out)
-      throw InputError("cannot write '" + xdmfPath + "'");
+  std::fstream out;
+  if (k == 0) {
+    out.open(xdmfPath, std::ios::out | std::ios::trunc);
+  } else {
+    out.open(xdmfPath, std::ios::in | std::ios::out);
+    out.seekp(xdmfBodyEnd);
   }
-  std::filesystem::rename(temporary, xdmfPath);
+  out << x.str();
+  xdmfBodyEnd = out.tellp();
+  out << tail << std::flush;
+  if (!out)
+    throw InputError("cannot write '" + xdmfPath + "'");
 }
 
 } // namespace fracsim

@@ -1,6 +1,9 @@
 #include "fracsim/parallel/link_system.hpp"
 
+#include "fracsim/physics/energy_consistent_link.hpp"
 #include "fracsim/physics/reissner_link.hpp"
+
+#include <Sacado.hpp>
 
 #include <Teuchos_OrdinalTraits.hpp>
 
@@ -60,6 +63,7 @@ LinkSystem::LinkSystem(const Lattice& lattice, const Material& material,
   overlapMap_ = dofMap(localNodes_, comm);
   importer_ = Teuchos::rcp(new Import(ownedMap_, overlapMap_));
   overlapDisplacement_ = Teuchos::rcp(new Vector(overlapMap_));
+  overlapPrevious_ = Teuchos::rcp(new Vector(overlapMap_));
 
   // Link data for the kernels.
   const int numLocalLinks = static_cast<int>(localLinks_.size());
@@ -148,6 +152,7 @@ Teuchos::RCP<CrsMatrix> LinkSystem::createMatrix() const {
 
 void LinkSystem::setConstrainedDofs(const std::vector<char>& constrained, double diagonal) {
   constrainedDiagonal_ = diagonal;
+  tangentOffsetsValid_ = false;
   auto host = Kokkos::create_mirror_view(dofConstrained_);
   std::vector<int> ownedRows;
   for (std::size_t i = 0; i < localNodes_.size(); ++i)
@@ -232,8 +237,54 @@ double LinkSystem::internalForce(const Vector& d, Vector& force) const {
   return total;
 }
 
+void LinkSystem::computeTangentOffsets(const CrsMatrix& tangent) const {
+  // On the host, once: the graph is fixed, so are the positions of the link blocks.
+  const auto K = tangent.getLocalMatrixHost();
+  const auto nodes = Kokkos::create_mirror_view_and_copy(Kokkos::HostSpace(), linkNodes_);
+  const auto constrained =
+      Kokkos::create_mirror_view_and_copy(Kokkos::HostSpace(), dofConstrained_);
+  auto offsets = Kokkos::View<int* [36], DeviceType>("tangent offsets", nodes.extent(0));
+  auto offsetsHost = Kokkos::create_mirror_view(offsets);
+  auto find = [&](int row, int column) {
+    for (auto e = K.graph.row_map(row); e < K.graph.row_map(row + 1); ++e)
+      if (K.graph.entries(e) == column)
+        return static_cast<int>(e);
+    throw std::logic_error("LinkSystem: a link entry is missing from the Jacobian graph");
+  };
+  for (std::size_t k = 0; k < nodes.extent(0); ++k)
+    for (int a = 0; a < 2; ++a)
+      for (int i = 0; i < 3; ++i) {
+        const int row = 3 * nodes(k, a) + i;
+        for (int b = 0; b < 2; ++b)
+          for (int j = 0; j < 3; ++j) {
+            const int column = 3 * nodes(k, b) + j;
+            const bool skip =
+                nodes(k, a) >= numOwnedNodes_ || constrained(row) || constrained(column);
+            offsetsHost(k, 6 * (3 * a + i) + 3 * b + j) = skip ? -1 : find(row, column);
+          }
+      }
+  Kokkos::deep_copy(offsets, offsetsHost);
+  const auto rows = Kokkos::create_mirror_view_and_copy(Kokkos::HostSpace(), ownedConstrainedDofs_);
+  auto diagonal = Kokkos::View<int*, DeviceType>("diagonal offsets", rows.extent(0));
+  auto diagonalHost = Kokkos::create_mirror_view(diagonal);
+  for (std::size_t r = 0; r < rows.extent(0); ++r)
+    diagonalHost(r) = find(rows(r), rows(r));
+  Kokkos::deep_copy(diagonal, diagonalHost);
+  auto ownedDiagonal = Kokkos::View<int*, DeviceType>("owned diagonal offsets", 3 * numOwnedNodes_);
+  auto ownedDiagonalHost = Kokkos::create_mirror_view(ownedDiagonal);
+  for (int row = 0; row < 3 * numOwnedNodes_; ++row)
+    ownedDiagonalHost(row) = constrained(row) ? -1 : find(row, row);
+  Kokkos::deep_copy(ownedDiagonal, ownedDiagonalHost);
+  tangentOffset_ = offsets;
+  diagonalOffset_ = diagonal;
+  ownedDiagonalOffset_ = ownedDiagonal;
+  tangentOffsetsValid_ = true;
+}
+
 double LinkSystem::internalForceAndTangent(const Vector& d, Vector& force,
                                            CrsMatrix& tangent) const {
+  if (!tangentOffsetsValid_)
+    computeTangentOffsets(tangent);
   gather(d);
   force.putScalar(0.0);
   tangent.resumeFill();
@@ -242,13 +293,13 @@ double LinkSystem::internalForceAndTangent(const Vector& d, Vector& force,
   const auto sections = linkSection_;
   const auto intact = linkIntact_;
   const auto counts = linkCountsEnergy_;
-  const auto constrained = dofConstrained_;
+  const auto offsets = tangentOffset_;
   const int numOwned = numOwnedNodes_;
   double energy = 0.0;
   {
     const auto x = overlapDisplacement_->getLocalViewDevice(Tpetra::Access::ReadOnly);
     const auto f = force.getLocalViewDevice(Tpetra::Access::ReadWrite);
-    const auto K = tangent.getLocalMatrixDevice();
+    const auto values = tangent.getLocalMatrixDevice().values;
     Kokkos::parallel_reduce(
         "link forces and tangents", Kokkos::RangePolicy<ExecutionSpace>(0, nodes.extent(0)),
         KOKKOS_LAMBDA(const int k, double& sum) {
@@ -260,40 +311,148 @@ double LinkSystem::internalForceAndTangent(const Vector& d, Vector& force,
           const double w = linkForceAndTangent(section, dofs, local, stiffness);
           if (counts(k))
             sum += w;
-          int columns[6];
-          for (int b = 0; b < 2; ++b)
-            for (int j = 0; j < 3; ++j)
-              columns[3 * b + j] = 3 * nodes(k, b) + j;
           for (int a = 0; a < 2; ++a) {
             const int node = nodes(k, a);
             if (node >= numOwned)
               continue;
-            for (int i = 0; i < 3; ++i) {
-              const int row = 3 * node + i;
-              Kokkos::atomic_add(&f(row, 0), local[3 * a + i]);
-              if (constrained(row))
-                continue;
-              for (int c = 0; c < 6; ++c) {
-                if (constrained(columns[c]))
-                  continue;
-                K.sumIntoValues(row, &columns[c], 1, &stiffness[6 * (3 * a + i) + c], false, true);
-              }
-            }
+            for (int i = 0; i < 3; ++i)
+              Kokkos::atomic_add(&f(3 * node + i, 0), local[3 * a + i]);
           }
+          for (int e = 0; e < 36; ++e)
+            if (offsets(k, e) >= 0)
+              Kokkos::atomic_add(&values(offsets(k, e)), stiffness[e]);
         },
         energy);
-    const auto rows = ownedConstrainedDofs_;
+    const auto diagonalOffsets = diagonalOffset_;
     const double diagonal = constrainedDiagonal_;
     Kokkos::parallel_for(
-        "constrained diagonal", Kokkos::RangePolicy<ExecutionSpace>(0, rows.extent(0)),
-        KOKKOS_LAMBDA(const int r) {
-          const int row = rows(r);
-          K.sumIntoValues(row, &row, 1, &diagonal, false, true);
-        });
+        "constrained diagonal", Kokkos::RangePolicy<ExecutionSpace>(0, diagonalOffsets.extent(0)),
+        KOKKOS_LAMBDA(const int r) { Kokkos::atomic_add(&values(diagonalOffsets(r)), diagonal); });
   }
   tangent.fillComplete();
   double total = 0.0;
   Teuchos::reduceAll(*comm_, Teuchos::REDUCE_SUM, 1, &energy, &total);
+  return total;
+}
+
+void LinkSystem::stressAveragedForce(const Vector& dOld, const Vector& dNew, double alpha1,
+                                     Vector& force, CrsMatrix* tangent) const {
+  if (tangent && !tangentOffsetsValid_)
+    computeTangentOffsets(*tangent);
+  gather(dNew);
+  overlapPrevious_->doImport(dOld, *importer_, Tpetra::INSERT);
+  force.putScalar(0.0);
+  if (tangent) {
+    tangent->resumeFill();
+    tangent->setAllToScalar(0.0);
+  }
+  const auto nodes = linkNodes_;
+  const auto sections = linkSection_;
+  const auto intact = linkIntact_;
+  const auto offsets = tangentOffset_;
+  const int numOwned = numOwnedNodes_;
+  const bool withTangent = tangent != nullptr;
+  {
+    const auto x = overlapDisplacement_->getLocalViewDevice(Tpetra::Access::ReadOnly);
+    const auto xOld = overlapPrevious_->getLocalViewDevice(Tpetra::Access::ReadOnly);
+    const auto f = force.getLocalViewDevice(Tpetra::Access::ReadWrite);
+    decltype(tangent->getLocalMatrixDevice().values) values;
+    if (withTangent)
+      values = tangent->getLocalMatrixDevice().values;
+    using Fad = Sacado::Fad::SFad<double, 6>;
+    Kokkos::parallel_for(
+        "stress-averaged link forces", Kokkos::RangePolicy<ExecutionSpace>(0, nodes.extent(0)),
+        KOKKOS_LAMBDA(const int k) {
+          if (!intact(k))
+            return;
+          double dofs[6], old[6];
+          LinkSection section;
+          gatherLink(k, nodes, sections, x, dofs, section);
+          gatherLink(k, nodes, sections, xOld, old, section);
+          Fad dNewFad[6], local[6];
+          for (int i = 0; i < 6; ++i)
+            dNewFad[i] = Fad(6, i, dofs[i]);
+          fracsim::stressAveragedForce(section, old, dNewFad, alpha1, local);
+          for (int a = 0; a < 2; ++a) {
+            const int node = nodes(k, a);
+            if (node >= numOwned)
+              continue;
+            for (int i = 0; i < 3; ++i)
+              Kokkos::atomic_add(&f(3 * node + i, 0), local[3 * a + i].val());
+          }
+          if (!withTangent)
+            return;
+          for (int i = 0; i < 6; ++i)
+            for (int j = 0; j < 6; ++j)
+              if (offsets(k, 6 * i + j) >= 0)
+                Kokkos::atomic_add(&values(offsets(k, 6 * i + j)), local[i].dx(j));
+        });
+    if (withTangent) {
+      const auto diagonalOffsets = diagonalOffset_;
+      const double diagonal = constrainedDiagonal_;
+      Kokkos::parallel_for(
+          "constrained diagonal", Kokkos::RangePolicy<ExecutionSpace>(0, diagonalOffsets.extent(0)),
+          KOKKOS_LAMBDA(const int r) {
+            Kokkos::atomic_add(&values(diagonalOffsets(r)), diagonal);
+          });
+    }
+  }
+  if (tangent)
+    tangent->fillComplete();
+}
+
+void LinkSystem::addToTangent(CrsMatrix& tangent, const Vector& diagonal, double factor,
+                              const CrsMatrix* matrix) const {
+  if (!tangentOffsetsValid_)
+    computeTangentOffsets(tangent);
+  tangent.resumeFill();
+  {
+    const auto values = tangent.getLocalMatrixDevice().values;
+    const auto offsets = ownedDiagonalOffset_;
+    const auto add = diagonal.getLocalViewDevice(Tpetra::Access::ReadOnly);
+    Kokkos::parallel_for(
+        "add diagonal", Kokkos::RangePolicy<ExecutionSpace>(0, offsets.extent(0)),
+        KOKKOS_LAMBDA(const int row) {
+          if (offsets(row) >= 0)
+            values(offsets(row)) += add(row, 0);
+        });
+    if (matrix != nullptr && factor != 0.0) {
+      const auto source = matrix->getLocalMatrixDevice().values;
+      Kokkos::parallel_for(
+          "add matrix", Kokkos::RangePolicy<ExecutionSpace>(0, values.extent(0)),
+          KOKKOS_LAMBDA(const int e) { values(e) += factor * source(e); });
+    }
+  }
+  tangent.fillComplete();
+}
+
+double LinkSystem::stressAveragedDissipation(const Vector& dOld, const Vector& dNew,
+                                             double alpha1) const {
+  gather(dNew);
+  overlapPrevious_->doImport(dOld, *importer_, Tpetra::INSERT);
+  const auto nodes = linkNodes_;
+  const auto sections = linkSection_;
+  const auto intact = linkIntact_;
+  const auto counts = linkCountsEnergy_;
+  double dissipation = 0.0;
+  {
+    const auto x = overlapDisplacement_->getLocalViewDevice(Tpetra::Access::ReadOnly);
+    const auto xOld = overlapPrevious_->getLocalViewDevice(Tpetra::Access::ReadOnly);
+    Kokkos::parallel_reduce(
+        "stress-averaged dissipation", Kokkos::RangePolicy<ExecutionSpace>(0, nodes.extent(0)),
+        KOKKOS_LAMBDA(const int k, double& sum) {
+          if (!intact(k) || !counts(k))
+            return;
+          double dofs[6], old[6];
+          LinkSection section;
+          gatherLink(k, nodes, sections, x, dofs, section);
+          gatherLink(k, nodes, sections, xOld, old, section);
+          sum += fracsim::stressAveragedDissipation(section, old, dofs, alpha1);
+        },
+        dissipation);
+  }
+  double total = 0.0;
+  Teuchos::reduceAll(*comm_, Teuchos::REDUCE_SUM, 1, &dissipation, &total);
   return total;
 }
 

@@ -11,7 +11,7 @@
 namespace fracsim {
 
 std::vector<std::string> integratorTypes() {
-  return {"Central Difference", "Newmark", "HHT-alpha", "Energy Decaying", "Static"};
+  return Registry<Integrator>::instance().names();
 }
 
 Teuchos::ParameterList timeIntegratorValidParameters() {
@@ -28,29 +28,7 @@ Teuchos::ParameterList timeIntegratorValidParameters() {
 
   declareNewtonParameters(list);
 
-  Teuchos::ParameterList& newmark = list.sublist("Newmark", false, "Newmark's scheme");
-  declareDouble(newmark, "beta", 0.25, "Newmark beta (1/4: trapezoidal rule) [-]",
-                closed(0.0, 0.5));
-  declareDouble(newmark, "gamma", 0.5, "Newmark gamma (1/2: no numerical damping) [-]",
-                closed(0.0, 1.0));
-
-  Teuchos::ParameterList& hht = list.sublist("HHT-alpha", false, "Hilber-Hughes-Taylor scheme");
-  declareDouble(hht, "alpha", -0.1,
-                "HHT alpha; beta = (1 - alpha)^2 / 4 and gamma = 1/2 - alpha follow [-]",
-                closed(-1.0 / 3.0, 0.0));
-
-  Teuchos::ParameterList& decaying =
-      list.sublist("Energy Decaying", false, "Energy-decaying scheme of MODEL.md section 5");
-  declareDouble(decaying, "alpha1", 0.05, "Dissipation of the stress (or force) average [-]",
-                nonNegative());
-  declareDouble(decaying, "alpha2", 0.05, "Dissipation of the displacement update [-]",
-                nonNegative());
-  declareChoice(decaying, "Internal Force", "Stress Averaged",
-                {"Stress Averaged", "Force Averaged"},
-                "Stress Averaged: energy decays for nonlinear beams; Force Averaged: the paper's "
-                "literal variant, for comparison");
-
-  // A registered scheme declares its own sublist (replacing the planned one above).
+  // Every scheme declares its own sublist.
   const auto& registry = Registry<Integrator>::instance();
   for (const auto& name : registry.names())
     list.set(name, registry.create(name)->validParameters());

@@ -54,9 +54,24 @@ public:
   /// of all intact links (collective).
   double internalForce(const Vector& d, Vector& force) const;
 
-  /// Internal force and consistent tangent (values refilled on the fixed graph); returns the
-  /// stored energy (collective).
+  /// Internal force and consistent tangent (values refilled on the fixed graph; `tangent` must
+  /// come from createMatrix()); returns the stored energy (collective).
   double internalForceAndTangent(const Vector& d, Vector& force, CrsMatrix& tangent) const;
+
+  /// The stress-averaged algorithmic force of the energy-decaying scheme for the step
+  /// dOld -> dNew (physics/energy_consistent_link.hpp) on the owned dofs and, when `tangent` is
+  /// not null, its exact Jacobian with respect to dNew (forward-mode Sacado; not symmetric).
+  void stressAveragedForce(const Vector& dOld, const Vector& dNew, double alpha1, Vector& force,
+                           CrsMatrix* tangent) const;
+
+  /// Sum over the links of alpha1 l deps' D deps for the step dOld -> dNew: what the
+  /// stress-averaged force dissipates [J] (collective).
+  double stressAveragedDissipation(const Vector& dOld, const Vector& dNew, double alpha1) const;
+
+  /// Adds `diagonal` (per owned dof; skipped at constrained dofs) and `factor` times `matrix`
+  /// (on the same graph, e.g. K0) to a tangent built by this system.
+  void addToTangent(CrsMatrix& tangent, const Vector& diagonal, double factor,
+                    const CrsMatrix* matrix) const;
 
   /// The mean axial stiffness EA/l of the links [N/m]: a well-scaled diagonal for constrained
   /// dofs.
@@ -66,11 +81,15 @@ private:
   /// Imports the ghost displacements of `d` into the overlap vector.
   void gather(const Vector& d) const;
 
+  /// Computes, once, where each link's 6 x 6 block goes in the matrix values (-1 for the
+  /// entries of rows not owned here and of constrained rows or columns).
+  void computeTangentOffsets(const CrsMatrix& tangent) const;
+
   Teuchos::RCP<const Comm> comm_;
   Teuchos::RCP<const Map> ownedMap_, overlapMap_;
   Teuchos::RCP<const Import> importer_;
   Teuchos::RCP<const CrsGraph> graph_;
-  Teuchos::RCP<Vector> overlapDisplacement_;
+  Teuchos::RCP<Vector> overlapDisplacement_, overlapPrevious_;
   std::vector<int> ownedNodes_, localNodes_, localLinks_, ownedLinks_;
   int numOwnedNodes_ = 0;
   double typicalStiffness_ = 0.0;
@@ -82,6 +101,13 @@ private:
   Kokkos::View<int*, DeviceType> dofConstrained_;       ///< per overlap dof
   Kokkos::View<int*, DeviceType> ownedConstrainedDofs_; ///< local rows of constrained owned dofs
   double constrainedDiagonal_ = 1.0;
+  /// Per local link, the value offsets of its 6 x 6 block (row-major); built on the first
+  /// tangent assembly so that explicit runs never pay its memory.
+  mutable Kokkos::View<int* [36], DeviceType> tangentOffset_;
+  mutable Kokkos::View<int*, DeviceType> diagonalOffset_; ///< of each constrained owned dof
+  mutable Kokkos::View<int*, DeviceType>
+      ownedDiagonalOffset_; ///< of every owned dof, -1 when constrained
+  mutable bool tangentOffsetsValid_ = false;
 };
 
 } // namespace fracsim

@@ -1,7 +1,6 @@
 #pragma once
 // The Time Integrator list (MODEL.md section 5, INPUT.md): the settings every scheme shares, and
-// one sublist per scheme. Registered schemes (time/integrator.hpp) declare their own sublist;
-// the schemes still to come are declared here so that decks validate already.
+// one sublist per registered scheme (time/integrator.hpp), which each scheme declares itself.
 
 #include <Teuchos_ParameterList.hpp>
 
@@ -10,7 +9,7 @@
 
 namespace fracsim {
 
-/// The scheme names users may give as Time Integrator/Type.
+/// The scheme names users may give as Time Integrator/Type: the registered integrators.
 std::vector<std::string> integratorTypes();
 
 /// The valid Time Integrator list.

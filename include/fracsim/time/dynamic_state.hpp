@@ -1,0 +1,52 @@
+#pragma once
+// What every dynamic scheme shares (MODEL.md section 5): the lumped mass (m, m, J), the loads and
+// prescribed motions on the owned dofs, Rayleigh damping C = a0 M + a1 K0, the critical step of
+// central differences, and the output of a step with its energy terms.
+
+#include "fracsim/io/histories.hpp"
+#include "fracsim/parallel/link_system.hpp"
+#include "fracsim/time/integrator.hpp"
+
+#include <vector>
+
+namespace fracsim {
+
+/// Displacement, velocity and acceleration of the owned dofs, and the run's fixed operators.
+class DynamicState {
+public:
+  /// Sets the lumped mass, the constrained dofs and the initial conditions at t = 0.
+  explicit DynamicState(IntegratorContext& context);
+
+  IntegratorContext& context;
+  Vector d, v, a;                           ///< u, v, psi per owned node and their rates
+  Vector mass;                              ///< lumped mass per owned dof (m, m, J)
+  Vector inverseMass;                       ///< its reciprocal
+  std::vector<char> constrained;            ///< per global dof
+  std::vector<int> constrainedRows;         ///< local rows of the owned constrained dofs
+  Teuchos::RCP<CrsMatrix> initialStiffness; ///< K0 (constrained rows and columns removed)
+  double rayleighMass = 0.0, rayleighStiffness = 0.0;
+  EnergyTerms energy;
+
+  /// External forces at time t into `force`.
+  void externalForce(double t, Vector& force) const;
+  /// Prescribed values at time t into `values` (0 at free dofs).
+  void prescribedValues(double t, Vector& values) const;
+  /// Kinetic energy 1/2 v' M v of the owned dofs, summed over ranks [J].
+  double kineticEnergy(const Vector& velocity) const;
+  /// Damping force C v into `force`.
+  void dampingForce(const Vector& velocity, Vector& force) const;
+  /// Whether Rayleigh damping is on.
+  bool damped() const { return rayleighMass != 0.0 || rayleighStiffness != 0.0; }
+  /// Writes an output step at time t with the current d, v, internal force and energy terms.
+  void write(double t, const Vector& internalForce) const;
+
+  /// 2 / omega_max for the lumped mass and K0, with omega_max^2 bounded from above by the
+  /// Gershgorin bound of M^-1/2 K0 M^-1/2 over the free dofs (a guaranteed bound, exact for one
+  /// free dof) [s].
+  double criticalTimeStep() const;
+
+  /// The number of equal steps that covers Final Time with steps no longer than dt.
+  static int stepsFor(double finalTime, double dt);
+};
+
+} // namespace fracsim

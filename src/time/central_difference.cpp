@@ -1,0 +1,147 @@
+// Time Integrator/Type = Central Difference: the explicit leapfrog of MODEL.md section 5 with the
+// lumped mass (m, m, J):
+//   v_{n+1/2} = v_{n-1/2} + dt M^-1 (F_ext(t_n) - F_int(d_n) - C v_{n-1/2}),
+//   d_{n+1} = d_n + dt v_{n+1/2},
+// started by a half step v_{1/2} = v_0 + dt/2 M^-1 (F_ext(0) - F_int(d_0) - C v_0). Prescribed
+// dofs follow their values; their velocity is the difference quotient. Outputs carry
+// v_n = (v_{n-1/2} + v_{n+1/2}) / 2.
+
+#include "fracsim/app/simulation.hpp"
+#include "fracsim/input_error.hpp"
+#include "fracsim/io/parameters.hpp"
+#include "fracsim/registry.hpp"
+#include "fracsim/time/dynamic_state.hpp"
+
+#include <cmath>
+#include <ostream>
+#include <sstream>
+
+namespace fracsim {
+
+namespace {
+
+/// The explicit central-difference scheme.
+class CentralDifference : public Integrator {
+public:
+  Teuchos::ParameterList validParameters() const override {
+    Teuchos::ParameterList list("Central Difference");
+    declareDouble(list, "Time Step Fraction", 0.0,
+                  "When > 0, the step is this fraction of the critical step 2 / omega_max "
+                  "(omega_max bounded from above by Gershgorin on M^-1/2 K0 M^-1/2) and Time "
+                  "Step is ignored; 0 uses Time Step, which must not exceed the critical step",
+                  closed(0.0, 1.0));
+    return list;
+  }
+
+  void run(IntegratorContext& c) override {
+    DynamicState s(c);
+    const Model& model = c.model;
+    const bool root = c.system.comm()->getRank() == 0;
+    const double critical = s.criticalTimeStep();
+    const double fraction = model.deck.sublist("Time Integrator")
+                                .sublist("Central Difference")
+                                .get<double>("Time Step Fraction");
+    double dt = fraction > 0.0 ? fraction * critical : model.time.timeStep;
+    if (dt > critical) {
+      std::ostringstream message;
+      message.precision(6);
+      message << "fracsim/Time Integrator/Time Step: " << dt
+              << " s exceeds the critical step of central differences, " << critical
+              << " s (2 / omega_max for the lumped mass and the initial stiffness); use at most "
+              << critical << " s or set Central Difference/Time Step Fraction";
+      throw InputError(message.str());
+    }
+    const int steps = DynamicState::stepsFor(model.time.finalTime, dt);
+    dt = model.time.finalTime / steps;
+    if (root)
+      c.log << "fracsim: central difference, " << steps << " steps of " << dt
+            << " s (critical step " << critical << " s)\n";
+    run(s, dt, steps);
+  }
+
+  /// Runs `steps` steps of dt from the state at t = 0 (exposed for the tests through the deck).
+  static void run(DynamicState& s, double dt, int steps) {
+    IntegratorContext& c = s.context;
+    const auto& map = c.system.ownedMap();
+    // Every vector of the loop is allocated here, once.
+    Vector internal(map), external(map), damping(map), prescribed(map), halfVelocity(map),
+        nextExternal(map), previousHalf(map), reaction(map), nextReaction(map), increment(map),
+        accelerationNext(map), meanExternal(map), meanReaction(map);
+    const int interval = c.model.output.interval;
+
+    s.energy.stored = c.system.internalForce(s.d, internal);
+    s.externalForce(0.0, external);
+    s.dampingForce(s.v, damping);
+    // a_0 = M^-1 (F_ext - F_int - C v) at the free dofs.
+    auto acceleration = [&](const Vector& ext, const Vector& in, const Vector& damp, Vector& out) {
+      out.update(1.0, ext, -1.0, in, 0.0);
+      out.update(-1.0, damp, 1.0);
+      out.elementWiseMultiply(1.0, s.inverseMass, out, 0.0);
+    };
+    acceleration(external, internal, damping, s.a);
+    halfVelocity.update(1.0, s.v, 0.5 * dt, s.a, 0.0);
+    s.write(0.0, internal);
+
+    for (int n = 0; n < steps; ++n) {
+      const double next = (n + 1) * dt;
+      // Displacement update; prescribed dofs take their values, their velocity the quotient.
+      s.prescribedValues(next, prescribed);
+      {
+        const auto dv = s.d.getLocalViewHost(Tpetra::Access::ReadWrite);
+        const auto hv = halfVelocity.getLocalViewHost(Tpetra::Access::ReadWrite);
+        const auto pv = prescribed.getLocalViewHost(Tpetra::Access::ReadOnly);
+        for (int row : s.constrainedRows)
+          hv(row, 0) = (pv(row, 0) - dv(row, 0)) / dt;
+      }
+      increment.update(dt, halfVelocity, 0.0);
+      s.d.update(1.0, increment, 1.0);
+
+      // Forces at t_{n+1}, then the next half-step velocity.
+      s.energy.stored = c.system.internalForce(s.d, internal);
+      s.externalForce(next, nextExternal);
+      s.dampingForce(halfVelocity, damping);
+      previousHalf.update(1.0, halfVelocity, 0.0);
+      acceleration(nextExternal, internal, damping, accelerationNext);
+      halfVelocity.update(dt, accelerationNext, 1.0);
+
+      // Energy terms over [t_n, t_{n+1}]: trapezoidal power of loads, damping at mid-step.
+      meanExternal.update(0.5, external, 0.5, nextExternal, 0.0);
+      s.energy.externalWork += meanExternal.dot(increment);
+      s.energy.damping += damping.dot(increment);
+      // Work of the supports on prescribed dofs: reaction = M a + C v + F_int - F_ext there.
+      {
+        nextReaction.putScalar(0.0);
+        const auto r = nextReaction.getLocalViewHost(Tpetra::Access::ReadWrite);
+        const auto m = s.mass.getLocalViewHost(Tpetra::Access::ReadOnly);
+        const auto vh = halfVelocity.getLocalViewHost(Tpetra::Access::ReadOnly);
+        const auto vp = previousHalf.getLocalViewHost(Tpetra::Access::ReadOnly);
+        const auto fi = internal.getLocalViewHost(Tpetra::Access::ReadOnly);
+        const auto fe = nextExternal.getLocalViewHost(Tpetra::Access::ReadOnly);
+        for (int row : s.constrainedRows)
+          r(row, 0) = m(row, 0) * (vh(row, 0) - vp(row, 0)) / dt + fi(row, 0) - fe(row, 0);
+      }
+      meanReaction.update(0.5, reaction, 0.5, nextReaction, 0.0);
+      s.energy.externalWork += meanReaction.dot(increment);
+      reaction.update(1.0, nextReaction, 0.0);
+      external.update(1.0, nextExternal, 0.0);
+
+      const bool output = (n + 1) % interval == 0 || n + 1 == steps;
+      if (output) {
+        // Velocity at t_{n+1} as the mean of the half steps around it.
+        s.v.update(0.5, previousHalf, 0.5, halfVelocity, 0.0);
+        s.a.update(1.0, accelerationNext, 0.0);
+        s.energy.kinetic = s.kineticEnergy(s.v);
+        s.write(next, internal);
+      }
+      if (!std::isfinite(s.energy.stored))
+        throw SolutionError("Central Difference: the solution became infinite or NaN at step " +
+                            std::to_string(n + 1) + " (t = " + std::to_string(next) + " s)");
+    }
+  }
+};
+
+const Registrar<Integrator, CentralDifference> registrar("Central Difference");
+
+} // namespace
+
+} // namespace fracsim

@@ -1,0 +1,138 @@
+#include "fracsim/time/dynamic_state.hpp"
+
+#include "fracsim/app/simulation.hpp"
+#include "fracsim/io/run_output.hpp"
+#include "fracsim/loads/conditions.hpp"
+
+#include <algorithm>
+#include <cmath>
+
+namespace fracsim {
+
+namespace {
+
+void scatterOwned(const std::vector<double>& global, const std::vector<int>& ownedNodes,
+                  Vector& owned) {
+  const auto view = owned.getLocalViewHost(Tpetra::Access::OverwriteAll);
+  for (std::size_t i = 0; i < ownedNodes.size(); ++i)
+    for (int k = 0; k < 3; ++k)
+      view(3 * i + k, 0) = global[3 * static_cast<std::size_t>(ownedNodes[i]) + k];
+}
+
+std::vector<double> hostCopy(const Vector& vector) {
+  const auto view = vector.getLocalViewHost(Tpetra::Access::ReadOnly);
+  return std::vector<double>(view.data(), view.data() + view.extent(0));
+}
+
+} // namespace
+
+DynamicState::DynamicState(IntegratorContext& c)
+    : context(c), d(c.system.ownedMap()), v(c.system.ownedMap()), a(c.system.ownedMap()),
+      mass(c.system.ownedMap()), inverseMass(c.system.ownedMap()) {
+  const Model& model = c.model;
+  const auto& owned = c.system.ownedNodes();
+  constrained = constrainedDofs(model.conditions, model.lattice.numNodes());
+  for (std::size_t i = 0; i < owned.size(); ++i)
+    for (int k = 0; k < 3; ++k)
+      if (constrained[3 * static_cast<std::size_t>(owned[i]) + k])
+        constrainedRows.push_back(static_cast<int>(3 * i + k));
+  c.system.setConstrainedDofs(constrained, c.system.typicalStiffness());
+  {
+    const auto m = mass.getLocalViewHost(Tpetra::Access::OverwriteAll);
+    const auto velocity = v.getLocalViewHost(Tpetra::Access::OverwriteAll);
+    for (std::size_t i = 0; i < owned.size(); ++i) {
+      m(3 * i, 0) = m(3 * i + 1, 0) = model.lattice.mass[owned[i]];
+      m(3 * i + 2, 0) = model.lattice.rotaryInertia[owned[i]];
+      for (int k = 0; k < 3; ++k)
+        velocity(3 * i + k, 0) = 0.0;
+    }
+    for (const auto& initial : model.conditions.initialVelocities)
+      for (std::size_t i = 0; i < owned.size(); ++i)
+        if (std::binary_search(initial.nodes.begin(), initial.nodes.end(), owned[i]))
+          for (int k = 0; k < 3; ++k)
+            velocity(3 * i + k, 0) = initial.velocity[k];
+  }
+  inverseMass.reciprocal(mass);
+  rayleighMass = model.time.rayleighMass;
+  rayleighStiffness = model.time.rayleighStiffness;
+  initialStiffness = c.system.createMatrix();
+  Vector zero(c.system.ownedMap()), force(c.system.ownedMap());
+  c.system.internalForceAndTangent(zero, force, *initialStiffness);
+  energy.kinetic = kineticEnergy(v);
+}
+
+void DynamicState::externalForce(double t, Vector& force) const {
+  const Model& model = context.model;
+  scatterOwned(externalForces(model.conditions, model.lattice.numNodes(), t),
+               context.system.ownedNodes(), force);
+}
+
+void DynamicState::prescribedValues(double t, Vector& values) const {
+  const Model& model = context.model;
+  scatterOwned(fracsim::prescribedValues(model.conditions, model.lattice.numNodes(), t),
+               context.system.ownedNodes(), values);
+}
+
+double DynamicState::kineticEnergy(const Vector& velocity) const {
+  Vector momentum(velocity.getMap());
+  momentum.elementWiseMultiply(1.0, mass, velocity, 0.0);
+  return 0.5 * momentum.dot(velocity);
+}
+
+void DynamicState::dampingForce(const Vector& velocity, Vector& force) const {
+  force.putScalar(0.0);
+  if (rayleighStiffness != 0.0)
+    initialStiffness->apply(velocity, force, Teuchos::NO_TRANS, rayleighStiffness, 0.0);
+  if (rayleighMass != 0.0)
+    force.elementWiseMultiply(rayleighMass, mass, velocity, 1.0);
+  // Constrained dofs move as prescribed: no damping force there.
+  const auto view = force.getLocalViewHost(Tpetra::Access::ReadWrite);
+  for (int row : constrainedRows)
+    view(row, 0) = 0.0;
+}
+
+void DynamicState::write(double t, const Vector& internalForce) const {
+  const auto displacement = hostCopy(d), velocity = hostCopy(v), force = hostCopy(internalForce);
+  StepState state;
+  state.time = t;
+  state.displacement = &displacement;
+  state.velocity = &velocity;
+  state.internalForce = &force;
+  state.energy = energy;
+  context.output.write(state);
+}
+
+double DynamicState::criticalTimeStep() const {
+  // Row sums of |K0_ij| / sqrt(m_i m_j) over the free dofs; the columns need the ghost masses.
+  const auto& system = context.system;
+  Vector overlapMass(system.overlapMap());
+  Import importer(system.ownedMap(), system.overlapMap());
+  overlapMass.doImport(mass, importer, Tpetra::INSERT);
+  const auto K = initialStiffness->getLocalMatrixHost();
+  const auto m = overlapMass.getLocalViewHost(Tpetra::Access::ReadOnly);
+  std::vector<char> free(m.extent(0), 1);
+  const auto& localNodes = system.overlapMap()->getNodeElementList();
+  for (std::size_t i = 0; i < free.size(); ++i)
+    free[i] = constrained[localNodes[i]] ? 0 : 1;
+  double bound = 0.0;
+  for (LocalOrdinal row = 0; row < static_cast<LocalOrdinal>(K.numRows()); ++row) {
+    if (!free[row])
+      continue;
+    double sum = 0.0;
+    for (auto e = K.graph.row_map(row); e < K.graph.row_map(row + 1); ++e) {
+      const auto column = K.graph.entries(e);
+      if (free[column])
+        sum += std::abs(K.values(e)) / std::sqrt(m(row, 0) * m(column, 0));
+    }
+    bound = std::max(bound, sum);
+  }
+  double global = 0.0;
+  Teuchos::reduceAll(*system.comm(), Teuchos::REDUCE_MAX, 1, &bound, &global);
+  return global > 0.0 ? 2.0 / std::sqrt(global) : 1.0e300;
+}
+
+int DynamicState::stepsFor(double finalTime, double dt) {
+  return std::max(1, static_cast<int>(std::ceil(finalTime / dt - 1e-9)));
+}
+
+} // namespace fracsim

@@ -1,0 +1,36 @@
+// Time Integrator/Type = HHT-alpha (paper eqs. 12-13): alpha in [-1/3, 0],
+// beta = (1 - alpha)^2 / 4, gamma = 1/2 - alpha.
+
+#include "fracsim/app/simulation.hpp"
+#include "fracsim/io/parameters.hpp"
+#include "fracsim/registry.hpp"
+#include "newmark_family.hpp"
+
+namespace fracsim {
+
+namespace {
+
+/// The Hilber-Hughes-Taylor scheme.
+class HhtAlpha : public Integrator {
+public:
+  Teuchos::ParameterList validParameters() const override {
+    Teuchos::ParameterList list("HHT-alpha");
+    declareDouble(list, "alpha", -0.1,
+                  "HHT alpha; beta = (1 - alpha)^2 / 4 and gamma = 1/2 - alpha follow [-]",
+                  closed(-1.0 / 3.0, 0.0));
+    return list;
+  }
+
+  void run(IntegratorContext& context) override {
+    const double alpha =
+        context.model.deck.sublist("Time Integrator").sublist("HHT-alpha").get<double>("alpha");
+    runNewmarkFamily(context, {alpha, 0.25 * (1.0 - alpha) * (1.0 - alpha), 0.5 - alpha},
+                     "HHT-alpha");
+  }
+};
+
+const Registrar<Integrator, HhtAlpha> registrar("HHT-alpha");
+
+} // namespace
+
+} // namespace fracsim

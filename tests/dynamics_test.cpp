@@ -1,0 +1,337 @@
+// The time integrators (MODEL.md section 5) through the program, against independent references:
+// a one-dof axial oscillator against each scheme's own recurrence written out here, the critical
+// step of central differences, energy conservation of Newmark on a linear lattice, and the energy
+// of a link whirling about a pin (large rotations) for the energy-decaying scheme.
+
+#include "fracsim/app/simulation.hpp"
+
+#include <gtest/gtest.h>
+#include <mpi.h>
+
+#include <cmath>
+#include <filesystem>
+#include <fstream>
+#include <functional>
+#include <sstream>
+
+namespace fs = std::filesystem;
+
+namespace {
+
+/// A scratch folder per test and per process.
+fs::path scratch(const std::string& name) {
+  int rank = 0, size = 1;
+  MPI_Comm_rank(MPI_COMM_WORLD, &rank);
+  MPI_Comm_size(MPI_COMM_WORLD, &size);
+  const fs::path dir =
+      fs::temp_directory_path() / ("fracsim_dynamics_np" + std::to_string(size)) / name;
+  if (rank == 0) {
+    fs::remove_all(dir);
+    fs::create_directories(dir);
+  }
+  MPI_Barrier(MPI_COMM_WORLD);
+  return dir;
+}
+
+/// The rows of a CSV file after its header.
+std::vector<std::vector<double>> readCsv(const fs::path& path) {
+  std::ifstream in(path);
+  std::string line;
+  std::getline(in, line);
+  std::vector<std::vector<double>> rows;
+  while (std::getline(in, line)) {
+    std::vector<double> row;
+    std::stringstream fields(line);
+    std::string field;
+    while (std::getline(fields, field, ','))
+      row.push_back(std::stod(field));
+    rows.push_back(row);
+  }
+  return rows;
+}
+
+/// Two nodes 0.01 m apart along x, node 0 at the origin; links.csv with one link of width h.
+void writeTwoNodes(const fs::path& dir, double mass, double inertia, double width) {
+  std::ofstream(dir / "nodes.csv") << "id,x,y,mass,inertia\n0,0,0," << mass << "," << inertia
+                                   << "\n1,0.01,0," << mass << "," << inertia << "\n";
+  std::ofstream(dir / "links.csv") << "i,j,width\n0,1," << width << "\n";
+}
+
+/// A deck on the two-node geometry of `dir` with the given conditions and integrator.
+std::string twoNodeDeck(const std::string& conditions, const std::string& integrator, double dt,
+                        double finalTime) {
+  std::ostringstream deck;
+  deck.precision(17);
+  deck << R"xml(<ParameterList name="fracsim">
+  <ParameterList name="Geometry">
+    <Parameter name="Type" type="string" value="File"/>
+    <Parameter name="Thickness" type="double" value="0.1"/>
+  </ParameterList>
+  <ParameterList name="Material">
+    <Parameter name="Young's Modulus" type="double" value="3.0e10"/>
+    <Parameter name="Shear Modulus" type="double" value="1.25e10"/>
+  </ParameterList>
+)xml" << conditions
+       << R"xml(  <ParameterList name="Time Integrator">
+)xml" << integrator
+       << R"xml(    <Parameter name="Time Step" type="double" value=")xml" << dt << R"xml("/>
+    <Parameter name="Final Time" type="double" value=")xml"
+       << finalTime << R"xml("/>
+    <Parameter name="Nonlinear Relative Tolerance" type="double" value="1e-13"/>
+    <Parameter name="Nonlinear Absolute Tolerance" type="double" value="1e-14"/>
+    <Parameter name="Nonlinear Update Tolerance" type="double" value="1e-14"/>
+  </ParameterList>
+  <ParameterList name="Output">
+    <Parameter name="Directory" type="string" value="results"/>
+    <Parameter name="Interval" type="int" value="1"/>
+    <Parameter name="Tracked Nodes" type="Array(int)" value="{1}"/>
+  </ParameterList>
+</ParameterList>
+)xml";
+  return deck.str();
+}
+
+/// Runs deck text in `dir`; returns the exit status, and the error message in `message`.
+int run(const fs::path& dir, const std::string& deck, std::string* message = nullptr) {
+  int rank = 0;
+  MPI_Comm_rank(MPI_COMM_WORLD, &rank);
+  if (rank == 0)
+    std::ofstream(dir / "deck.xml") << deck;
+  MPI_Barrier(MPI_COMM_WORLD);
+  const auto cwd = fs::current_path();
+  fs::current_path(dir);
+  std::ostringstream log;
+  int status = 0;
+  try {
+    status = fracsim::runDeck((dir / "deck.xml").string(), MPI_COMM_WORLD, log);
+  } catch (const std::exception& e) {
+    status = 1;
+    if (message)
+      *message = e.what();
+  }
+  fs::current_path(cwd);
+  MPI_Barrier(MPI_COMM_WORLD);
+  return status;
+}
+
+// The axial oscillator: node 0 clamped, node 1 free along x only; k = E h t / l, m = 1 kg.
+constexpr double kMass = 1.0, kStiffness = 3.0e10 * 0.01 * 0.1 / 0.01, kVelocity = 1e-3;
+const std::string kOscillatorConditions = R"xml(  <ParameterList name="Boundary Conditions">
+    <ParameterList name="clamp"><Parameter name="Node IDs" type="Array(int)" value="{0}"/>
+      <Parameter name="Dofs" type="string" value="u v psi"/></ParameterList>
+    <ParameterList name="slider"><Parameter name="Node IDs" type="Array(int)" value="{1}"/>
+      <Parameter name="Dofs" type="string" value="v psi"/></ParameterList>
+  </ParameterList>
+  <ParameterList name="Initial Conditions">
+    <ParameterList name="kick"><Parameter name="Node IDs" type="Array(int)" value="{1}"/>
+      <Parameter name="Velocity" type="Array(double)" value="{0.001, 0.0, 0.0}"/></ParameterList>
+  </ParameterList>
+)xml";
+
+/// u_n of each scheme's recurrence for m u'' + k u = 0, u_0 = 0, v_0 = V, written out from the
+/// schemes' definitions (MODEL.md section 5), independently of fracsim.
+std::vector<double> recurrence(const std::string& scheme, double w, double dt, int steps,
+                               double alpha1 = 0, double alpha2 = 0, double hht = 0) {
+  const double k = kStiffness, m = kMass;
+  std::vector<double> u{0.0};
+  if (scheme == "Central Difference") {
+    double un = 0.0, vhalf = kVelocity; // a_0 = 0
+    for (int n = 0; n < steps; ++n) {
+      un += dt * vhalf;
+      vhalf += dt * (-k * un / m);
+      u.push_back(un);
+    }
+  } else if (scheme == "Energy Decaying") {
+    // m (v1 - v0)/dt + k ((1/2 + a1) u1 + (1/2 - a1) u0) = 0,
+    // u1 = u0 + dt/2 (v1 + v0) + a2 dt (v1 - v0): two linear equations in u1, v1.
+    double un = 0.0, vn = kVelocity;
+    for (int n = 0; n < steps; ++n) {
+      const double A11 = k * (0.5 + alpha1), A12 = m / dt,
+                   b1 = m * vn / dt - k * (0.5 - alpha1) * un;
+      const double A21 = 1.0, A22 = -dt * (0.5 + alpha2), b2 = un + dt * (0.5 - alpha2) * vn;
+      const double det = A11 * A22 - A12 * A21;
+      const double u1 = (b1 * A22 - A12 * b2) / det, v1 = (A11 * b2 - A21 * b1) / det;
+      un = u1;
+      vn = v1;
+      u.push_back(un);
+    }
+  } else { // Newmark family, alpha = hht (0 for Newmark)
+    const double beta = scheme == "Newmark" ? 0.25 : 0.25 * (1 - hht) * (1 - hht);
+    const double gamma = scheme == "Newmark" ? 0.5 : 0.5 - hht;
+    double un = 0.0, vn = kVelocity, an = 0.0;
+    for (int n = 0; n < steps; ++n) {
+      // m a1 + (1 + alpha) k u1 - alpha k un = 0 with u1 = un + dt vn + dt^2 ((1/2 - beta) an +
+      // beta a1)
+      const double predictor = un + dt * vn + dt * dt * (0.5 - beta) * an;
+      const double a1 =
+          -((1 + hht) * k * predictor - hht * k * un) / (m + (1 + hht) * k * beta * dt * dt);
+      const double u1 = predictor + beta * dt * dt * a1;
+      vn += dt * ((1 - gamma) * an + gamma * a1);
+      un = u1;
+      an = a1;
+      u.push_back(un);
+    }
+  }
+  (void)w;
+  return u;
+}
+
+} // namespace
+
+class OscillatorTest : public ::testing::TestWithParam<std::tuple<std::string, double>> {};
+
+TEST_P(OscillatorTest, HistoryEqualsTheSchemesRecurrence) {
+  const auto& [scheme, wdt] = GetParam();
+  const double w = std::sqrt(kStiffness / kMass), dt = wdt / w;
+  const int steps = 60;
+  const fs::path dir = scratch("oscillator_" + std::to_string(static_cast<int>(wdt * 10)) + "_" +
+                               scheme.substr(0, 3));
+  writeTwoNodes(dir, kMass, 1.0, 0.01);
+  std::string integrator =
+      "    <Parameter name=\"Type\" type=\"string\" value=\"" + scheme + "\"/>\n";
+  if (scheme == "Energy Decaying")
+    integrator += "    <ParameterList name=\"Energy Decaying\"><Parameter name=\"alpha1\" "
+                  "type=\"double\" value=\"0.05\"/><Parameter name=\"alpha2\" type=\"double\" "
+                  "value=\"0.1\"/></ParameterList>\n";
+  if (scheme == "HHT-alpha")
+    integrator += "    <ParameterList name=\"HHT-alpha\"><Parameter name=\"alpha\" type=\"double\" "
+                  "value=\"-0.2\"/></ParameterList>\n";
+  ASSERT_EQ(run(dir, twoNodeDeck(kOscillatorConditions, integrator, dt, steps * dt)), 0);
+  const auto rows = readCsv(dir / "results" / "tracked.csv");
+  ASSERT_EQ(rows.size(), static_cast<std::size_t>(steps + 1));
+  const auto reference =
+      recurrence(scheme, w, dt, steps, 0.05, 0.1, scheme == "HHT-alpha" ? -0.2 : 0.0);
+  const double amplitude = kVelocity / w;
+  double worst = 0.0;
+  for (int n = 0; n <= steps; ++n)
+    worst = std::max(worst, std::abs(rows[n][2] - reference[n]));
+  EXPECT_LT(worst, 1e-8 * amplitude) << scheme << " at omega dt = " << wdt;
+  EXPECT_NEAR(rows[steps][0], steps * dt, 1e-12 * steps * dt);
+}
+
+INSTANTIATE_TEST_SUITE_P(Schemes, OscillatorTest,
+                         ::testing::Combine(::testing::Values("Central Difference", "Newmark",
+                                                              "HHT-alpha", "Energy Decaying"),
+                                            ::testing::Values(0.1, 1.0)),
+                         [](const auto& parameter) {
+                           std::string name =
+                               std::get<0>(parameter.param) +
+                               (std::get<1>(parameter.param) < 0.5 ? "_wdt0_1" : "_wdt1");
+                           for (char& c : name)
+                             if (!std::isalnum(static_cast<unsigned char>(c)))
+                               c = '_';
+                           return name;
+                         });
+
+TEST(CentralDifference, StableJustBelowTheCriticalStepAndRefusedJustAbove) {
+  const double w = std::sqrt(kStiffness / kMass), critical = 2.0 / w;
+  const fs::path dir = scratch("critical");
+  writeTwoNodes(dir, kMass, 1.0, 0.01);
+  const std::string type =
+      "    <Parameter name=\"Type\" type=\"string\" value=\"Central Difference\"/>\n";
+  ASSERT_EQ(
+      run(dir, twoNodeDeck(kOscillatorConditions, type, 0.99 * critical, 2000 * 0.99 * critical)),
+      0);
+  double largest = 0.0;
+  for (const auto& row : readCsv(dir / "results" / "tracked.csv"))
+    largest = std::max(largest, std::abs(row[2]));
+  // Below the limit the amplitude stays bounded (it grows like 1/sqrt(1 - (w dt / 2)^2) ~ 7x).
+  EXPECT_LT(largest, 20.0 * kVelocity / w);
+  std::string message;
+  EXPECT_NE(
+      run(dir, twoNodeDeck(kOscillatorConditions, type, 1.01 * critical, 100 * critical), &message),
+      0);
+  EXPECT_NE(message.find("fracsim/Time Integrator/Time Step"), std::string::npos) << message;
+  EXPECT_NE(message.find("exceeds the critical step"), std::string::npos) << message;
+  std::ostringstream limit;
+  limit.precision(6);
+  limit << critical;
+  EXPECT_NE(message.find(limit.str()), std::string::npos)
+      << message << " should give " << limit.str();
+}
+
+namespace {
+
+/// The link whirling about a pinned node: node 0 pinned (u, v), node 1 launched sideways at
+/// 30 m/s on a 1 cm link: it turns by several radians while stretching and bending.
+std::vector<std::vector<double>> whirl(const std::string& integrator, const std::string& name) {
+  const fs::path dir = scratch("whirl_" + name);
+  writeTwoNodes(dir, 0.02, 1e-7, 0.002);
+  const std::string conditions = R"xml(  <ParameterList name="Boundary Conditions">
+    <ParameterList name="pin"><Parameter name="Node IDs" type="Array(int)" value="{0}"/>
+      <Parameter name="Dofs" type="string" value="u v"/></ParameterList>
+  </ParameterList>
+  <ParameterList name="Initial Conditions">
+    <ParameterList name="throw"><Parameter name="Node IDs" type="Array(int)" value="{1}"/>
+      <Parameter name="Velocity" type="Array(double)" value="{0.0, 30.0, 0.0}"/></ParameterList>
+  </ParameterList>
+)xml";
+  EXPECT_EQ(run(dir, twoNodeDeck(conditions, integrator, 2e-6, 1e-3)), 0);
+  return readCsv(dir / "results" / "energy.csv");
+}
+
+} // namespace
+
+TEST(EnergyDecaying, ConservesEnergyWithoutDissipationAndDecaysWithIt) {
+  const std::string conserving =
+      "    <Parameter name=\"Type\" type=\"string\" value=\"Energy Decaying\"/>\n"
+      "    <ParameterList name=\"Energy Decaying\"><Parameter name=\"alpha1\" type=\"double\" "
+      "value=\"0.0\"/>"
+      "<Parameter name=\"alpha2\" type=\"double\" value=\"0.0\"/></ParameterList>\n";
+  const auto rows = whirl(conserving, "conserving");
+  ASSERT_EQ(rows.size(), 501u);
+  const double initial = rows[0][1] + rows[0][2];
+  double drift = 0.0;
+  for (const auto& row : rows)
+    drift = std::max(drift, std::abs(row[1] + row[2] - initial));
+  EXPECT_LT(drift, 1e-9 * initial) << "energy drift over 500 large-rotation steps";
+
+  const std::string decaying =
+      "    <Parameter name=\"Type\" type=\"string\" value=\"Energy Decaying\"/>\n";
+  const auto decay = whirl(decaying, "decaying");
+  for (std::size_t n = 1; n < decay.size(); ++n) {
+    const double now = decay[n][1] + decay[n][2], before = decay[n - 1][1] + decay[n - 1][2];
+    EXPECT_LE(now, before * (1.0 + 1e-12)) << "step " << n;
+    // The numerical column books exactly what left: the balance error stays at the tolerance.
+    EXPECT_LT(std::abs(decay[n][8]), 1e-8 * initial) << "step " << n;
+  }
+  EXPECT_LT(decay.back()[1] + decay.back()[2], 0.999 * initial);
+}
+
+TEST(EnergyDecaying, WhatHhtAndTheForceAveragedVariantDoOnTheWhirl) {
+  // The same large-rotation problem, for the record (README, "Time integrators"): the total
+  // energy's largest step-to-step increase and its final value, relative to the initial one.
+  auto summary = [](const std::vector<std::vector<double>>& rows) {
+    const double initial = rows[0][1] + rows[0][2];
+    double rise = 0.0;
+    for (std::size_t n = 1; n < rows.size(); ++n)
+      rise = std::max(rise, (rows[n][1] + rows[n][2]) - (rows[n - 1][1] + rows[n - 1][2]));
+    return std::array<double, 2>{rise / initial, (rows.back()[1] + rows.back()[2]) / initial};
+  };
+  const auto hht =
+      summary(whirl("    <Parameter name=\"Type\" type=\"string\" value=\"HHT-alpha\"/>\n", "hht"));
+  const auto forceAveraged =
+      summary(whirl("    <Parameter name=\"Type\" type=\"string\" value=\"Energy Decaying\"/>\n"
+                    "    <ParameterList name=\"Energy Decaying\"><Parameter name=\"alpha1\" "
+                    "type=\"double\" value=\"0.0\"/>"
+                    "<Parameter name=\"alpha2\" type=\"double\" value=\"0.0\"/>"
+                    "<Parameter name=\"Internal Force\" type=\"string\" value=\"Force "
+                    "Averaged\"/></ParameterList>\n",
+                    "force_averaged"));
+  const auto stressAveraged =
+      summary(whirl("    <Parameter name=\"Type\" type=\"string\" value=\"Energy Decaying\"/>\n"
+                    "    <ParameterList name=\"Energy Decaying\"><Parameter name=\"alpha1\" "
+                    "type=\"double\" value=\"0.0\"/>"
+                    "<Parameter name=\"alpha2\" type=\"double\" value=\"0.0\"/></ParameterList>\n",
+                    "stress_averaged"));
+  std::printf("whirl, 500 steps: largest energy rise per step / E0, final E / E0:\n"
+              "  HHT-alpha (alpha -0.1)              %.3e  %.6f\n"
+              "  force averaged (alpha1=alpha2=0)     %.3e  %.6f\n"
+              "  stress averaged (alpha1=alpha2=0)    %.3e  %.6f\n",
+              hht[0], hht[1], forceAveraged[0], forceAveraged[1], stressAveraged[0],
+              stressAveraged[1]);
+  // The force average does not conserve the energy of the nonlinear link; the stress average does.
+  EXPECT_GT(std::abs(forceAveraged[1] - 1.0), 100.0 * std::abs(stressAveraged[1] - 1.0));
+  EXPECT_LT(std::abs(stressAveraged[1] - 1.0), 1e-9);
+  EXPECT_TRUE(std::isfinite(hht[1]));
+}
