@@ -79,7 +79,7 @@ std::string twoNodeDeck(const std::string& conditions, const std::string& integr
        << finalTime << R"xml("/>
     <Parameter name="Nonlinear Relative Tolerance" type="double" value="1e-13"/>
     <Parameter name="Nonlinear Absolute Tolerance" type="double" value="1e-14"/>
-    <Parameter name="Nonlinear Update Tolerance" type="double" value="1e-14"/>
+    <Parameter name="Nonlinear Update Tolerance" type="double" value="1e-12"/>
   </ParameterList>
   <ParameterList name="Output">
     <Parameter name="Directory" type="string" value="results"/>
@@ -334,4 +334,112 @@ TEST(EnergyDecaying, WhatHhtAndTheForceAveragedVariantDoOnTheWhirl) {
   EXPECT_GT(std::abs(forceAveraged[1] - 1.0), 100.0 * std::abs(stressAveraged[1] - 1.0));
   EXPECT_LT(std::abs(stressAveraged[1] - 1.0), 1e-9);
   EXPECT_TRUE(std::isfinite(hht[1]));
+}
+
+TEST(Newmark, TrapezoidalRuleConservesTheEnergyOfALinearLattice) {
+  // The small Voronoi deck of the input tests, set vibrating by a kick of 1 micrometre/s on one
+  // cell: strains of order v / c ~ 3e-10, where the links are linear to better than 1e-9.
+  const fs::path dir = scratch("newmark_lattice");
+  std::ifstream in(std::string(FRACSIM_TEST_DATA) + "/small_deck.xml");
+  std::stringstream text;
+  text << in.rdbuf();
+  std::string deck = text.str();
+  auto replace = [&deck](const std::string& from, const std::string& to) {
+    const auto at = deck.find(from);
+    ASSERT_NE(at, std::string::npos) << from;
+    deck.replace(at, from.size(), to);
+  };
+  replace("value=\"Central Difference\"/>",
+          "value=\"Newmark\"/>\n    <Parameter name=\"Nonlinear Relative Tolerance\" "
+          "type=\"double\" value=\"1e-12\"/>\n    <Parameter name=\"Nonlinear Absolute Tolerance\" "
+          "type=\"double\" value=\"1e-20\"/>");
+  replace("{0.0, 5.0, 0.0}", "{0.0, 1.0e-6, 0.0}");
+  replace("{1.0e3, 0.0, 0.0}", "{0.0, 0.0, 0.0}");
+  replace("value=\"1.0e-7\"/>", "value=\"1.0e-6\"/>");
+  replace("value=\"1.0e-5\"/>", "value=\"2.0e-4\"/>");
+  replace("<Parameter name=\"Interval\" type=\"int\" value=\"10\"/>",
+          "<Parameter name=\"Interval\" type=\"int\" value=\"1\"/>");
+  ASSERT_EQ(run(dir, deck), 0);
+  const auto rows = readCsv(dir / "results" / "small" / "energy.csv");
+  ASSERT_EQ(rows.size(), 201u);
+  const double initial = rows[0][1] + rows[0][2];
+  double drift = 0.0, exchanged = 0.0;
+  for (const auto& row : rows) {
+    drift = std::max(drift, std::abs(row[1] + row[2] - initial));
+    exchanged = std::max(exchanged, row[2]);
+  }
+  EXPECT_GT(exchanged, 0.1 * initial); // kinetic and stored energy really trade places
+  EXPECT_LT(drift, 1e-9 * initial);
+}
+
+TEST(EnergyDecaying, DampsTheHighModeAndKeepsTheLowOne) {
+  // A two-dof axial chain: node 0 clamped, a light node 1 (1 g) and a heavy node 2 (1 kg)
+  // sliding along x, both links of stiffness k. Its modes are far apart (omega_high / omega_low
+  // ~ 45); both are excited, and dt puts omega_low dt = 0.02 and omega_high dt ~ 0.9.
+  const fs::path dir = scratch("two_modes");
+  const double k = kStiffness, m1 = 1e-3, m2 = 1.0;
+  std::ofstream(dir / "nodes.csv")
+      << "id,x,y,mass,inertia\n0,0,0,1,1\n1,0.01,0," << m1 << ",1\n2,0.02,0," << m2 << ",1\n";
+  std::ofstream(dir / "links.csv") << "i,j,width\n0,1,0.01\n1,2,0.01\n";
+  // K = k [[2, -1], [-1, 1]], M = diag(m1, m2): modes from the 2 x 2 eigenproblem.
+  const double a = m1 * m2, b = -k * (2 * m2 + m1), c = k * k;
+  const double wLow2 = (-b - std::sqrt(b * b - 4 * a * c)) / (2 * a);
+  const double wHigh2 = (-b + std::sqrt(b * b - 4 * a * c)) / (2 * a);
+  // Mode shapes (u1, u2) with u2 = 1: (2k - w^2 m1) u1 = k u2.
+  const double low1 = k / (2 * k - wLow2 * m1), high1 = k / (2 * k - wHigh2 * m1);
+  const double wLow = std::sqrt(wLow2), wHigh = std::sqrt(wHigh2), dt = 0.02 / wLow;
+  const double qLow = 1e-3, qHigh = 1e-3; // modal velocities
+  const double v1 = qLow * low1 + qHigh * high1, v2 = qLow + qHigh;
+  std::ostringstream conditions;
+  conditions.precision(17);
+  conditions << R"xml(  <ParameterList name="Boundary Conditions">
+    <ParameterList name="clamp"><Parameter name="Node IDs" type="Array(int)" value="{0}"/>
+      <Parameter name="Dofs" type="string" value="u v psi"/></ParameterList>
+    <ParameterList name="sliders"><Parameter name="Node IDs" type="Array(int)" value="{1, 2}"/>
+      <Parameter name="Dofs" type="string" value="v psi"/></ParameterList>
+  </ParameterList>
+  <ParameterList name="Initial Conditions">
+    <ParameterList name="light"><Parameter name="Node IDs" type="Array(int)" value="{1}"/>
+      <Parameter name="Velocity" type="Array(double)" value="{)xml"
+             << v1 << R"xml(, 0.0, 0.0}"/></ParameterList>
+    <ParameterList name="heavy"><Parameter name="Node IDs" type="Array(int)" value="{2}"/>
+      <Parameter name="Velocity" type="Array(double)" value="{)xml"
+             << v2 << R"xml(, 0.0, 0.0}"/></ParameterList>
+  </ParameterList>
+)xml";
+  std::string deck =
+      twoNodeDeck(conditions.str(),
+                  "    <Parameter name=\"Type\" type=\"string\" value=\"Energy Decaying\"/>\n", dt,
+                  10 * 2 * M_PI / wLow);
+  deck.replace(deck.rfind("value=\"{1}\""), 11, "value=\"{1, 2}\""); // the tracked nodes
+  ASSERT_EQ(run(dir, deck), 0);
+  const auto rows = readCsv(dir / "results" / "tracked.csv"); // time,node,u,v,psi per node
+  // Modal coordinates from u = low q_l + high q_h: solve the 2 x 2 system at every step.
+  std::vector<double> lowMode, highMode;
+  for (std::size_t r = 0; r + 1 < rows.size(); r += 2) {
+    const double u1 = rows[r][2], u2 = rows[r + 1][2], det = low1 - high1;
+    lowMode.push_back((u1 - high1 * u2) / det);
+    highMode.push_back((low1 * u2 - u1) / det);
+  }
+  const std::size_t period = static_cast<std::size_t>(2 * M_PI / wLow / dt);
+  auto peak = [](const std::vector<double>& q, std::size_t from, std::size_t to) {
+    double m = 0.0;
+    for (std::size_t i = from; i < to && i < q.size(); ++i)
+      m = std::max(m, std::abs(q[i]));
+    return m;
+  };
+  const double lowFirst = peak(lowMode, 0, period),
+               lowLast = peak(lowMode, lowMode.size() - period, lowMode.size());
+  const double highFirst = peak(highMode, 0, period),
+               highLast = peak(highMode, highMode.size() - period, highMode.size());
+  std::printf("omega dt: low %.3f, high %.3f; low-mode amplitude kept %.4f, high-mode kept %.2e "
+              "over 10 periods\n",
+              wLow * dt, wHigh * dt, lowLast / lowFirst, highLast / highFirst);
+  // Measured: 0.945 of the low mode is left after ten periods at omega dt = 0.02 (the loss is
+  // (alpha1 + alpha2) (omega dt)^2 per step, so it shrinks with the step), while the high mode
+  // is below 1 % of its start within the second low period.
+  EXPECT_GT(lowLast / lowFirst, 0.94);
+  EXPECT_LT(lowLast / lowFirst, 1.0 + 1e-9);
+  EXPECT_LT(peak(highMode, period, 2 * period) / highFirst, 1e-2);
+  EXPECT_LT(highLast / highFirst, 1e-6);
 }

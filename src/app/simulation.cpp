@@ -167,6 +167,10 @@ int runCommandLine(int argc, char* argv[], std::ostream& out, std::ostream& err)
     if (root)
       err << "fracsim: error: " << e.what() << "\n";
     return 1;
+  } catch (const SolutionError& e) {
+    if (root)
+      err << "fracsim: the run failed: " << e.what() << "\n";
+    return 4;
   } catch (const std::exception& e) {
     if (root)
       err << "fracsim: internal error: " << e.what() << "\n";

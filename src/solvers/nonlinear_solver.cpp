@@ -14,7 +14,6 @@
 #include <NOX_StatusTest_FiniteValue.H>
 #include <NOX_StatusTest_MaxIters.H>
 #include <NOX_StatusTest_NormF.H>
-#include <NOX_StatusTest_NormWRMS.H>
 #include <NOX_Thyra.H>
 #include <Stratimikos_DefaultLinearSolverBuilder.hpp>
 #include <Stratimikos_MueLuHelpers.hpp>
@@ -33,10 +32,8 @@ void declareNewtonParameters(Teuchos::ParameterList& list) {
                 positive());
   declareDouble(list, "Nonlinear Absolute Tolerance", 1e-8, "... or when ||r|| <= this [N]",
                 positive());
-  declareDouble(list, "Nonlinear Update Tolerance", 1e-12,
-                "... or when the Newton update is this small relative to the solution (weighted "
-                "RMS, 1e-14 m or rad absolute floor)",
-                positive());
+  declareDouble(list, "Nonlinear Update Tolerance", 1e-10,
+                "... or when ||dx|| <= this * ||x|| (two-norms over all dofs)", positive());
   declareInt(list, "Maximum Nonlinear Iterations", 25,
              "Newton iterations before a step is declared failed", closed(1, 1000));
 }
@@ -134,6 +131,39 @@ private:
   NonlinearProblem* problem_ = nullptr;
   const Vector* prescribed_ = nullptr;
   std::vector<int> constrainedRows_;
+};
+
+/// Converged when ||x_k - x_{k-1}|| <= tolerance ||x_k|| (two-norms over all dofs): scale-free,
+/// unlike NOX's update tests, whose absolute floor dominates for small motions.
+class RelativeUpdate : public NOX::StatusTest::Generic {
+public:
+  explicit RelativeUpdate(double tolerance) : tolerance_(tolerance) {}
+
+  NOX::StatusTest::StatusType checkStatus(const NOX::Solver::Generic& solver,
+                                          NOX::StatusTest::CheckType checkType) override {
+    status_ = NOX::StatusTest::Unconverged;
+    if (checkType == NOX::StatusTest::None || solver.getNumIterations() == 0)
+      return status_;
+    const auto& x = solver.getSolutionGroup().getX();
+    auto difference = x.clone(NOX::DeepCopy);
+    difference->update(-1.0, solver.getPreviousSolutionGroup().getX(), 1.0);
+    const double norm = x.norm();
+    ratio_ = norm > 0.0 ? difference->norm() / norm : difference->norm();
+    if (ratio_ <= tolerance_)
+      status_ = NOX::StatusTest::Converged;
+    return status_;
+  }
+  NOX::StatusTest::StatusType getStatus() const override { return status_; }
+  std::ostream& print(std::ostream& stream, int indent) const override {
+    for (int i = 0; i < indent; ++i)
+      stream << ' ';
+    return stream << status_ << "relative update " << ratio_ << " <= " << tolerance_ << "\n";
+  }
+
+private:
+  double tolerance_;
+  double ratio_ = 0.0;
+  NOX::StatusTest::StatusType status_ = NOX::StatusTest::Unevaluated;
 };
 
 /// Records ||r|| at the start and after each Newton iteration, and ||dx|| of each update.
@@ -267,8 +297,7 @@ SolveReport NonlinearSolver::solve(NonlinearProblem& problem, Vector& x, const V
         *group, s.settings.relativeTolerance, NOX::StatusTest::NormF::Unscaled)));
     converged->addStatusTest(Teuchos::rcp(new NOX::StatusTest::NormF(
         s.settings.absoluteTolerance, NOX::StatusTest::NormF::Unscaled)));
-    converged->addStatusTest(
-        Teuchos::rcp(new NOX::StatusTest::NormWRMS(s.settings.updateTolerance, 1e-14)));
+    converged->addStatusTest(Teuchos::rcp(new RelativeUpdate(s.settings.updateTolerance)));
     auto all = Teuchos::rcp(new NOX::StatusTest::Combo(NOX::StatusTest::Combo::OR));
     all->addStatusTest(Teuchos::rcp(new NOX::StatusTest::FiniteValue));
     all->addStatusTest(converged);

@@ -43,10 +43,13 @@ KOKKOS_INLINE_FUNCTION LinkKinematics<T> linkKinematics(const LinkSection& link,
   k.chordY = link.axisY + (d[4] - d[1]) / link.length;
   k.meanRotation = 0.5 * (d[2] + d[5]);
   const T c = cos(k.meanRotation), s = sin(k.meanRotation);
+  const T half = sin(0.5 * k.meanRotation);
   const double ex = link.axisX, ey = link.axisY;
-  // t1 = c e + s n, t2 = -s e + c n, with n = (-e_y, e_x).
-  k.axial = (c * ex - s * ey) * k.chordX + (c * ey + s * ex) * k.chordY - 1.0;
-  k.shear = (-s * ex - c * ey) * k.chordX + (-s * ey + c * ex) * k.chordY;
+  const D dx = (d[3] - d[0]) / link.length, dy = (d[4] - d[1]) / link.length;
+  // t1 = c e + s n, t2 = -s e + c n, with n = (-e_y, e_x); t1.e - 1 = c - 1 = -2 sin^2(pb/2)
+  // is written without cancellation, as in linkStrains.
+  k.axial = -2.0 * half * half + (c * ex - s * ey) * dx + (c * ey + s * ex) * dy;
+  k.shear = -s + (-s * ex - c * ey) * dx + (-s * ey + c * ex) * dy;
   k.curvature = (d[5] - d[2]) / link.length;
   return k;
 }

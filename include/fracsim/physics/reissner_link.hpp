@@ -35,6 +35,13 @@ struct LinkStrains {
   double curvature = 0.0; ///< K [1/m]
 };
 
+/// cos(x) - 1 without cancellation: the axial strain of a link then keeps its relative accuracy
+/// at any size, so that small vibrations converge to round-off of their own amplitude.
+KOKKOS_INLINE_FUNCTION double cosineMinusOne(double x) {
+  const double half = std::sin(0.5 * x);
+  return -2.0 * half * half;
+}
+
 /// Strains of a link whose dofs are d = (u1, v1, psi1, u2, v2, psi2).
 KOKKOS_INLINE_FUNCTION LinkStrains linkStrains(const LinkSection& link, const double d[6]) {
   const double dx = d[3] - d[0], dy = d[4] - d[1];
@@ -42,7 +49,8 @@ KOKKOS_INLINE_FUNCTION LinkStrains linkStrains(const LinkSection& link, const do
   const double b = (-link.axisY * dx + link.axisX * dy) / link.length;
   const double meanRotation = 0.5 * (d[2] + d[5]);
   const double c = std::cos(meanRotation), s = std::sin(meanRotation);
-  return {c * (1.0 + a) + s * b - 1.0, -s * (1.0 + a) + c * b, (d[5] - d[2]) / link.length};
+  return {cosineMinusOne(meanRotation) + c * a + s * b, -s * (1.0 + a) + c * b,
+          (d[5] - d[2]) / link.length};
 }
 
 /// Stored energy W = l/2 (EA Sigma^2 + GA_s Gamma^2 + EI K^2) [J].
@@ -69,7 +77,7 @@ KOKKOS_INLINE_FUNCTION void linkGradients(const LinkSection& link, const double 
   const double b = (-ey * dx + ex * dy) * inverseLength;
   const double meanRotation = 0.5 * (d[2] + d[5]);
   const double c = std::cos(meanRotation), s = std::sin(meanRotation);
-  const double axial = c * (1.0 + a) + s * b - 1.0;
+  const double axial = cosineMinusOne(meanRotation) + c * a + s * b;
   const double shear = -s * (1.0 + a) + c * b;
   out.strains = {axial, shear, (d[5] - d[2]) * inverseLength};
   // t1 = c e + s n and t2 = -s e + c n in global components, divided by l.

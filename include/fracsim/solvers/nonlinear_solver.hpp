@@ -36,9 +36,9 @@ struct SolveReport {
 struct NewtonSettings {
   double relativeTolerance = 1e-10; ///< ||r|| <= this * ||r0|| converges
   double absoluteTolerance = 1e-8;  ///< ||r|| <= this [N] converges
-  /// ... or the update dx is this small relative to x (weighted RMS), which the residual of a
+  /// ... or ||dx|| <= this * ||x||, which the residual of a
   /// slender lattice cannot always show: round-off of EA times the strain floors it.
-  double updateTolerance = 1e-12;
+  double updateTolerance = 1e-10;
   int maxIterations = 25;
 };
 
