@@ -8,3 +8,6 @@ add_executable(assembly_benchmark assembly_benchmark.cpp)
 target_link_libraries(assembly_benchmark PRIVATE fracsim_core benchmark::benchmark fracsim_warnings
   trilinos_stratimikos trilinos_stratimikosbelos trilinos_stratimikosamesos2
   trilinos_ifpack2-adapters trilinos_muelu-adapters trilinos_thyratpetra)
+
+add_executable(time_step_benchmark time_step_benchmark.cpp)
+target_link_libraries(time_step_benchmark PRIVATE fracsim_core benchmark::benchmark fracsim_warnings)

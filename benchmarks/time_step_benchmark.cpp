@@ -1,0 +1,138 @@
+// Whole time steps through the program on Voronoi lattices of about 1e4 and 1e5 cells (2 mm
+// cells, a 2:1 block clamped along its bottom and kicked upwards), on however many MPI ranks it
+// is started with. Each measurement runs the deck for N and for 2N steps and takes the
+// difference, so that set-up and the final output do not count:
+//   CentralDifference: link-steps per second for the whole explicit step (import of the ghosts,
+//     link forces, update, energy bookkeeping), per run over all ranks;
+//   EnergyDecaying: seconds per implicit step and Newton iterations per step (KLU2 on 1 rank,
+//     GMRES + block Jacobi on 2).
+
+#include "fracsim/app/simulation.hpp"
+
+#include <Tpetra_Core.hpp>
+#include <benchmark/benchmark.h>
+
+#include <algorithm>
+#include <chrono>
+#include <cmath>
+#include <filesystem>
+#include <fstream>
+#include <sstream>
+
+namespace fs = std::filesystem;
+
+namespace {
+
+int rank() {
+  int r = 0;
+  MPI_Comm_rank(MPI_COMM_WORLD, &r);
+  return r;
+}
+
+std::string deck(int cells, const std::string& scheme, double dt, int steps) {
+  const double size = 0.002, height = size * std::sqrt(cells / 2.0), width = 2.0 * height;
+  std::ostringstream text;
+  text.precision(17);
+  text << R"xml(<ParameterList name="fracsim">
+  <ParameterList name="Geometry"><Parameter name="Type" type="string" value="Voronoi"/>
+    <ParameterList name="Voronoi"><Parameter name="Domain" type="Array(double)" value="{0, 0, )xml"
+       << width << ", " << height << R"xml(}"/>
+      <Parameter name="Cell Size" type="double" value="0.002"/></ParameterList></ParameterList>
+  <ParameterList name="Boundary Conditions"><ParameterList name="bottom">
+    <Parameter name="Region" type="Array(double)" value="{0, 0, )xml" << width << R"xml(, 0.003}"/>
+    <Parameter name="Dofs" type="string" value="u v psi"/></ParameterList></ParameterList>
+  <ParameterList name="Initial Conditions"><ParameterList name="kick">
+    <Parameter name="Region" type="Array(double)" value="{0, 0.003, )xml" << width << ", " << height << R"xml(}"/>
+    <Parameter name="Velocity" type="Array(double)" value="{0.0, 1.0, 0.0}"/></ParameterList></ParameterList>
+  <ParameterList name="Time Integrator">
+    <Parameter name="Type" type="string" value=")xml" << scheme << R"xml("/>
+    <Parameter name="Time Step" type="double" value=")xml" << dt << R"xml("/>
+    <Parameter name="Final Time" type="double" value=")xml" << dt * steps << R"xml("/>
+  </ParameterList>
+  <ParameterList name="Output"><Parameter name="Directory" type="string" value="results"/>
+    <Parameter name="Interval" type="int" value="1000000000"/></ParameterList>
+</ParameterList>
+)xml";
+  return text.str();
+}
+
+/// Wall time of a whole run of `steps` steps [s]; `iterations` gets the Newton iterations the
+/// run reported (implicit schemes).
+double timeRun(int cells, const std::string& scheme, double dt, int steps, long* iterations = nullptr) {
+  const fs::path dir = fs::temp_directory_path() / ("fracsim_time_step_benchmark");
+  if (rank() == 0) {
+    fs::create_directories(dir);
+    std::ofstream(dir / "deck.xml") << deck(cells, scheme, dt, steps);
+  }
+  MPI_Barrier(MPI_COMM_WORLD);
+  const auto cwd = fs::current_path();
+  fs::current_path(dir);
+  std::ostringstream log;
+  const auto start = std::chrono::steady_clock::now();
+  fracsim::runDeck((dir / "deck.xml").string(), MPI_COMM_WORLD, log);
+  const double seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+  fs::current_path(cwd);
+  if (iterations) {
+    const std::string text = log.str();
+    const auto at = text.rfind(": ", text.find(" Newton iterations in"));
+    *iterations = at == std::string::npos ? 0 : std::stol(text.substr(at + 2));
+  }
+  double slowest = seconds;
+  MPI_Allreduce(&seconds, &slowest, 1, MPI_DOUBLE, MPI_MAX, MPI_COMM_WORLD);
+  return slowest;
+}
+
+void CentralDifference(benchmark::State& state) {
+  const int cells = static_cast<int>(state.range(0)), steps = static_cast<int>(state.range(1));
+  const double links = 2.95 * cells; // Voronoi lattices have about 2.95 links per cell
+  for (auto _ : state) {
+    const double once = timeRun(cells, "Central Difference", 1e-7, steps);
+    const double twice = timeRun(cells, "Central Difference", 1e-7, 2 * steps);
+    state.SetIterationTime((twice - once) / steps);
+  }
+  state.counters["link_steps_per_second"] = benchmark::Counter(links, benchmark::Counter::kIsIterationInvariantRate);
+  state.counters["links"] = links;
+}
+
+void EnergyDecaying(benchmark::State& state) {
+  const int cells = static_cast<int>(state.range(0)), steps = static_cast<int>(state.range(1));
+  long iterations = 0;
+  for (auto _ : state) {
+    const double once = timeRun(cells, "Energy Decaying", 1e-6, steps);
+    const double twice = timeRun(cells, "Energy Decaying", 1e-6, 2 * steps, &iterations);
+    state.SetIterationTime((twice - once) / steps);
+  }
+  state.counters["newton_iterations_per_step"] = static_cast<double>(iterations) / (2 * steps);
+}
+
+BENCHMARK(CentralDifference)->Args({10000, 2000})->Iterations(1)->UseManualTime()->Unit(benchmark::kMillisecond);
+BENCHMARK(CentralDifference)->Args({100000, 200})->Iterations(1)->UseManualTime()->Unit(benchmark::kMillisecond);
+BENCHMARK(EnergyDecaying)->Args({10000, 5})->Iterations(1)->UseManualTime()->Unit(benchmark::kMillisecond);
+
+} // namespace
+
+int main(int argc, char** argv) {
+  Tpetra::ScopeGuard tpetra(&argc, &argv);
+  int size = 1;
+  MPI_Comm_size(MPI_COMM_WORLD, &size);
+  std::vector<char*> arguments(argv, argv + argc);
+  if (rank() != 0)
+    arguments.erase(std::remove_if(arguments.begin() + 1, arguments.end(),
+                                   [](const char* a) { return std::string(a).rfind("--benchmark_out", 0) == 0; }),
+                    arguments.end());
+  int count = static_cast<int>(arguments.size());
+  benchmark::Initialize(&count, arguments.data());
+  benchmark::AddCustomContext("mpi_ranks", std::to_string(size));
+  benchmark::AddCustomContext("kokkos_backend", Kokkos::DefaultExecutionSpace::name());
+  if (rank() == 0) {
+    benchmark::RunSpecifiedBenchmarks();
+  } else {
+    std::ofstream null("/dev/null");
+    benchmark::ConsoleReporter quiet;
+    quiet.SetOutputStream(&null);
+    quiet.SetErrorStream(&null);
+    benchmark::RunSpecifiedBenchmarks(&quiet);
+  }
+  benchmark::Shutdown();
+  return 0;
+}
