@@ -39,15 +39,20 @@ std::string deck(int cells, const std::string& scheme, double dt, int steps) {
        << width << ", " << height << R"xml(}"/>
       <Parameter name="Cell Size" type="double" value="0.002"/></ParameterList></ParameterList>
   <ParameterList name="Boundary Conditions"><ParameterList name="bottom">
-    <Parameter name="Region" type="Array(double)" value="{0, 0, )xml" << width << R"xml(, 0.003}"/>
+    <Parameter name="Region" type="Array(double)" value="{0, 0, )xml"
+       << width << R"xml(, 0.003}"/>
     <Parameter name="Dofs" type="string" value="u v psi"/></ParameterList></ParameterList>
   <ParameterList name="Initial Conditions"><ParameterList name="kick">
-    <Parameter name="Region" type="Array(double)" value="{0, 0.003, )xml" << width << ", " << height << R"xml(}"/>
+    <Parameter name="Region" type="Array(double)" value="{0, 0.003, )xml"
+       << width << ", " << height << R"xml(}"/>
     <Parameter name="Velocity" type="Array(double)" value="{0.0, 1.0, 0.0}"/></ParameterList></ParameterList>
   <ParameterList name="Time Integrator">
-    <Parameter name="Type" type="string" value=")xml" << scheme << R"xml("/>
-    <Parameter name="Time Step" type="double" value=")xml" << dt << R"xml("/>
-    <Parameter name="Final Time" type="double" value=")xml" << dt * steps << R"xml("/>
+    <Parameter name="Type" type="string" value=")xml"
+       << scheme << R"xml("/>
+    <Parameter name="Time Step" type="double" value=")xml"
+       << dt << R"xml("/>
+    <Parameter name="Final Time" type="double" value=")xml"
+       << dt * steps << R"xml("/>
   </ParameterList>
   <ParameterList name="Output"><Parameter name="Directory" type="string" value="results"/>
     <Parameter name="Interval" type="int" value="1000000000"/></ParameterList>
@@ -58,7 +63,8 @@ std::string deck(int cells, const std::string& scheme, double dt, int steps) {
 
 /// Wall time of a whole run of `steps` steps [s]; `iterations` gets the Newton iterations the
 /// run reported (implicit schemes).
-double timeRun(int cells, const std::string& scheme, double dt, int steps, long* iterations = nullptr) {
+double timeRun(int cells, const std::string& scheme, double dt, int steps,
+               long* iterations = nullptr) {
   const fs::path dir = fs::temp_directory_path() / ("fracsim_time_step_benchmark");
   if (rank() == 0) {
     fs::create_directories(dir);
@@ -70,7 +76,8 @@ double timeRun(int cells, const std::string& scheme, double dt, int steps, long*
   std::ostringstream log;
   const auto start = std::chrono::steady_clock::now();
   fracsim::runDeck((dir / "deck.xml").string(), MPI_COMM_WORLD, log);
-  const double seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+  const double seconds =
+      std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
   fs::current_path(cwd);
   if (iterations) {
     const std::string text = log.str();
@@ -90,7 +97,8 @@ void CentralDifference(benchmark::State& state) {
     const double twice = timeRun(cells, "Central Difference", 1e-7, 2 * steps);
     state.SetIterationTime((twice - once) / steps);
   }
-  state.counters["link_steps_per_second"] = benchmark::Counter(links, benchmark::Counter::kIsIterationInvariantRate);
+  state.counters["link_steps_per_second"] =
+      benchmark::Counter(links, benchmark::Counter::kIsIterationInvariantRate);
   state.counters["links"] = links;
 }
 
@@ -105,9 +113,21 @@ void EnergyDecaying(benchmark::State& state) {
   state.counters["newton_iterations_per_step"] = static_cast<double>(iterations) / (2 * steps);
 }
 
-BENCHMARK(CentralDifference)->Args({10000, 2000})->Iterations(1)->UseManualTime()->Unit(benchmark::kMillisecond);
-BENCHMARK(CentralDifference)->Args({100000, 200})->Iterations(1)->UseManualTime()->Unit(benchmark::kMillisecond);
-BENCHMARK(EnergyDecaying)->Args({10000, 5})->Iterations(1)->UseManualTime()->Unit(benchmark::kMillisecond);
+BENCHMARK(CentralDifference)
+    ->Args({10000, 2000})
+    ->Iterations(1)
+    ->UseManualTime()
+    ->Unit(benchmark::kMillisecond);
+BENCHMARK(CentralDifference)
+    ->Args({100000, 200})
+    ->Iterations(1)
+    ->UseManualTime()
+    ->Unit(benchmark::kMillisecond);
+BENCHMARK(EnergyDecaying)
+    ->Args({10000, 5})
+    ->Iterations(1)
+    ->UseManualTime()
+    ->Unit(benchmark::kMillisecond);
 
 } // namespace
 
@@ -118,7 +138,9 @@ int main(int argc, char** argv) {
   std::vector<char*> arguments(argv, argv + argc);
   if (rank() != 0)
     arguments.erase(std::remove_if(arguments.begin() + 1, arguments.end(),
-                                   [](const char* a) { return std::string(a).rfind("--benchmark_out", 0) == 0; }),
+                                   [](const char* a) {
+                                     return std::string(a).rfind("--benchmark_out", 0) == 0;
+                                   }),
                     arguments.end());
   int count = static_cast<int>(arguments.size());
   benchmark::Initialize(&count, arguments.data());

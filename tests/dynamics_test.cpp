@@ -176,6 +176,105 @@ std::vector<double> recurrence(const std::string& scheme, double w, double dt, i
   return u;
 }
 
+/// The complex pair of roots of lambda^3 + p2 lambda^2 + p1 lambda + p0 with the largest
+/// modulus, as (modulus, argument): the principal (physical) mode of a scheme.
+std::pair<double, double> principalRoots(double p2, double p1, double p0) {
+  // The real root by bisection (the cubic is monotone enough here), then the quadratic factor.
+  auto f = [&](double x) { return ((x + p2) * x + p1) * x + p0; };
+  double lo = -10.0, hi = 10.0;
+  for (int it = 0; it < 200; ++it) {
+    const double mid = 0.5 * (lo + hi);
+    ((f(lo) < 0) == (f(mid) < 0) ? lo : hi) = mid;
+  }
+  const double r = 0.5 * (lo + hi);
+  // lambda^3 + p2 lambda^2 + p1 lambda + p0 = (lambda - r)(lambda^2 + b lambda + c)
+  const double b = p2 + r, c = p1 + r * b;
+  const double discriminant = b * b - 4 * c;
+  if (discriminant >= 0)
+    return {0.0, 0.0}; // no oscillating pair
+  return {std::sqrt(c), std::atan2(std::sqrt(-discriminant), -b)};
+}
+
+/// The analytical principal roots of a scheme: its one-step map of (u, v, a), built by stepping
+/// the recurrence from the unit states, and the characteristic polynomial of that 3 x 3 matrix.
+std::pair<double, double> analyticalRoots(const std::string& scheme, double dt, double hht,
+                                          double alpha1, double alpha2) {
+  const double k = kStiffness, m = kMass;
+  auto step = [&](std::array<double, 3> z) {
+    double u = z[0], v = z[1], a = z[2];
+    if (scheme == "Central Difference") { // (u_n, v_{n-1/2}, unused)
+      const double vHalf = v + dt * (-k * u / m);
+      return std::array<double, 3>{u + dt * vHalf, vHalf, 0.0};
+    }
+    if (scheme == "Energy Decaying") {
+      const double A11 = k * (0.5 + alpha1), A12 = m / dt, b1 = m * v / dt - k * (0.5 - alpha1) * u;
+      const double A21 = 1.0, A22 = -dt * (0.5 + alpha2), b2 = u + dt * (0.5 - alpha2) * v;
+      const double det = A11 * A22 - A12 * A21;
+      return std::array<double, 3>{(b1 * A22 - A12 * b2) / det, (A11 * b2 - A21 * b1) / det, 0.0};
+    }
+    const double beta = scheme == "Newmark" ? 0.25 : 0.25 * (1 - hht) * (1 - hht);
+    const double gamma = scheme == "Newmark" ? 0.5 : 0.5 - hht;
+    const double predictor = u + dt * v + dt * dt * (0.5 - beta) * a;
+    const double a1 =
+        -((1 + hht) * k * predictor - hht * k * u) / (m + (1 + hht) * k * beta * dt * dt);
+    return std::array<double, 3>{predictor + beta * dt * dt * a1,
+                                 v + dt * ((1 - gamma) * a + gamma * a1), a1};
+  };
+  double A[3][3];
+  for (int j = 0; j < 3; ++j) {
+    std::array<double, 3> unit{0, 0, 0};
+    unit[j] = 1.0;
+    const auto column = step(unit);
+    for (int i = 0; i < 3; ++i)
+      A[i][j] = column[i];
+  }
+  const double trace = A[0][0] + A[1][1] + A[2][2];
+  const double minors = A[0][0] * A[1][1] - A[0][1] * A[1][0] + A[0][0] * A[2][2] -
+                        A[0][2] * A[2][0] + A[1][1] * A[2][2] - A[1][2] * A[2][1];
+  const double det = A[0][0] * (A[1][1] * A[2][2] - A[1][2] * A[2][1]) -
+                     A[0][1] * (A[1][0] * A[2][2] - A[1][2] * A[2][0]) +
+                     A[0][2] * (A[1][0] * A[2][1] - A[1][1] * A[2][0]);
+  return principalRoots(-trace, minors, -det);
+}
+
+/// The principal roots measured from a displacement history: the least-squares fit of
+/// u_{n+1} = c1 u_n + c2 u_{n-1} (+ c3 u_{n-2} with `terms` = 3), whose characteristic roots are
+/// the scheme's. Schemes whose displacements obey a two-term recurrence (central differences,
+/// Newmark, energy decaying) need two terms: a third would make the fit singular.
+std::pair<double, double> measuredRoots(const std::vector<double>& u, int terms) {
+  double N[3][3] = {}, r[3] = {};
+  for (std::size_t n = 3; n < u.size(); ++n) {
+    const double x[3] = {u[n - 1], u[n - 2], u[n - 3]};
+    for (int i = 0; i < terms; ++i) {
+      r[i] += x[i] * u[n];
+      for (int j = 0; j < terms; ++j)
+        N[i][j] += x[i] * x[j];
+    }
+  }
+  if (terms == 2) {
+    const double d = N[0][0] * N[1][1] - N[0][1] * N[1][0];
+    const double c1 = (r[0] * N[1][1] - N[0][1] * r[1]) / d,
+                 c2 = (N[0][0] * r[1] - N[1][0] * r[0]) / d;
+    const double modulus = std::sqrt(-c2);
+    return {modulus, std::acos(c1 / (2.0 * modulus))};
+  }
+  auto det3 = [](double M[3][3]) {
+    return M[0][0] * (M[1][1] * M[2][2] - M[1][2] * M[2][1]) -
+           M[0][1] * (M[1][0] * M[2][2] - M[1][2] * M[2][0]) +
+           M[0][2] * (M[1][0] * M[2][1] - M[1][1] * M[2][0]);
+  };
+  const double d = det3(N);
+  double c[3];
+  for (int k = 0; k < 3; ++k) {
+    double M[3][3];
+    for (int i = 0; i < 3; ++i)
+      for (int j = 0; j < 3; ++j)
+        M[i][j] = j == k ? r[i] : N[i][j];
+    c[k] = det3(M) / d;
+  }
+  return principalRoots(-c[0], -c[1], -c[2]);
+}
+
 } // namespace
 
 class OscillatorTest : public ::testing::TestWithParam<std::tuple<std::string, double>> {};
@@ -206,6 +305,22 @@ TEST_P(OscillatorTest, HistoryEqualsTheSchemesRecurrence) {
   for (int n = 0; n <= steps; ++n)
     worst = std::max(worst, std::abs(rows[n][2] - reference[n]));
   EXPECT_LT(worst, 1e-8 * amplitude) << scheme << " at omega dt = " << wdt;
+  // Period elongation and damping ratio measured from the history against the analytical values
+  // from the eigenvalues of the scheme's amplification matrix.
+  std::vector<double> u;
+  for (const auto& row : rows)
+    u.push_back(row[2]);
+  // HHT-alpha has a third (spurious) root; at small omega dt it is too small to fit.
+  const auto [rho, phi] = measuredRoots(u, scheme == "HHT-alpha" && wdt > 0.5 ? 3 : 2);
+  const double hht = scheme == "HHT-alpha" ? -0.2 : 0.0;
+  const auto [rhoExact, phiExact] = analyticalRoots(scheme, dt, hht, 0.05, 0.1);
+  const double elongation = wdt / phi - 1.0, elongationExact = wdt / phiExact - 1.0;
+  const double damping = -std::log(rho) / phi, dampingExact = -std::log(rhoExact) / phiExact;
+  std::printf("%-18s omega dt %.1f: period elongation %.6e (analytical %.6e), damping ratio %.6e "
+              "(analytical %.6e)\n",
+              scheme.c_str(), wdt, elongation, elongationExact, damping, dampingExact);
+  EXPECT_NEAR(elongation, elongationExact, 1e-6 * std::max(1.0, std::abs(elongationExact)));
+  EXPECT_NEAR(damping, dampingExact, 1e-6);
   EXPECT_NEAR(rows[steps][0], steps * dt, 1e-12 * steps * dt);
 }
 
@@ -266,7 +381,7 @@ std::vector<std::vector<double>> whirl(const std::string& integrator, const std:
       <Parameter name="Velocity" type="Array(double)" value="{0.0, 30.0, 0.0}"/></ParameterList>
   </ParameterList>
 )xml";
-  EXPECT_EQ(run(dir, twoNodeDeck(conditions, integrator, 2e-6, 1e-3)), 0);
+  EXPECT_EQ(run(dir, twoNodeDeck(conditions, integrator, 2e-6, 4e-3)), 0);
   return readCsv(dir / "results" / "energy.csv");
 }
 
@@ -279,12 +394,12 @@ TEST(EnergyDecaying, ConservesEnergyWithoutDissipationAndDecaysWithIt) {
       "value=\"0.0\"/>"
       "<Parameter name=\"alpha2\" type=\"double\" value=\"0.0\"/></ParameterList>\n";
   const auto rows = whirl(conserving, "conserving");
-  ASSERT_EQ(rows.size(), 501u);
+  ASSERT_EQ(rows.size(), 2001u);
   const double initial = rows[0][1] + rows[0][2];
   double drift = 0.0;
   for (const auto& row : rows)
     drift = std::max(drift, std::abs(row[1] + row[2] - initial));
-  EXPECT_LT(drift, 1e-9 * initial) << "energy drift over 500 large-rotation steps";
+  EXPECT_LT(drift, 1e-9 * initial) << "energy drift over 2000 large-rotation steps";
 
   const std::string decaying =
       "    <Parameter name=\"Type\" type=\"string\" value=\"Energy Decaying\"/>\n";
@@ -324,7 +439,7 @@ TEST(EnergyDecaying, WhatHhtAndTheForceAveragedVariantDoOnTheWhirl) {
                     "type=\"double\" value=\"0.0\"/>"
                     "<Parameter name=\"alpha2\" type=\"double\" value=\"0.0\"/></ParameterList>\n",
                     "stress_averaged"));
-  std::printf("whirl, 500 steps: largest energy rise per step / E0, final E / E0:\n"
+  std::printf("whirl, 2000 steps: largest energy rise per step / E0, final E / E0:\n"
               "  HHT-alpha (alpha -0.1)              %.3e  %.6f\n"
               "  force averaged (alpha1=alpha2=0)     %.3e  %.6f\n"
               "  stress averaged (alpha1=alpha2=0)    %.3e  %.6f\n",
@@ -442,4 +557,37 @@ TEST(EnergyDecaying, DampsTheHighModeAndKeepsTheLowOne) {
   EXPECT_LT(lowLast / lowFirst, 1.0 + 1e-9);
   EXPECT_LT(peak(highMode, period, 2 * period) / highFirst, 1e-2);
   EXPECT_LT(highLast / highFirst, 1e-6);
+}
+
+TEST(Rayleigh, MassDampingFollowsTheDampedRecurrenceAndIsBooked) {
+  // The axial oscillator with C = a0 M (a0 = 0.2 omega: 10 % of critical damping), Newmark's
+  // trapezoidal rule at omega dt = 0.1, against m a + c v + k u = 0 stepped by the same rule.
+  const double w = std::sqrt(kStiffness / kMass), dt = 0.1 / w, a0 = 0.2 * w, c = a0 * kMass;
+  const int steps = 100;
+  const fs::path dir = scratch("rayleigh");
+  writeTwoNodes(dir, kMass, 1.0, 0.01);
+  std::ostringstream integrator;
+  integrator.precision(17);
+  integrator << "    <Parameter name=\"Type\" type=\"string\" value=\"Newmark\"/>\n"
+             << "    <Parameter name=\"Rayleigh Mass Coefficient\" type=\"double\" value=\"" << a0
+             << "\"/>\n";
+  ASSERT_EQ(run(dir, twoNodeDeck(kOscillatorConditions, integrator.str(), dt, steps * dt)), 0);
+  const auto rows = readCsv(dir / "results" / "tracked.csv");
+  double u = 0.0, v = kVelocity, a = -c * kVelocity / kMass, worst = 0.0;
+  for (int n = 1; n <= steps; ++n) {
+    const double beta = 0.25, gamma = 0.5;
+    const double a1 =
+        -(c * (v + (1 - gamma) * dt * a) + kStiffness * (u + dt * v + (0.5 - beta) * dt * dt * a)) /
+        (kMass + gamma * dt * c + beta * dt * dt * kStiffness);
+    u += dt * v + dt * dt * ((0.5 - beta) * a + beta * a1);
+    v += dt * ((1 - gamma) * a + gamma * a1);
+    a = a1;
+    worst = std::max(worst, std::abs(rows[n][2] - u));
+  }
+  EXPECT_LT(worst, 1e-8 * kVelocity / w);
+  const auto energy = readCsv(dir / "results" / "energy.csv");
+  const auto& last = energy.back();
+  const double initial = energy[0][1];
+  EXPECT_GT(last[5], 0.5 * initial);            // most of the energy went into damping
+  EXPECT_LT(std::abs(last[8]), 1e-6 * initial); // and the books balance
 }
