@@ -30,6 +30,7 @@ add_library(fracsim_core SHARED
   time/central_difference.cpp
   time/dynamic_state.cpp
   time/energy_decaying.cpp
+  time/fracture_state.cpp
   time/hht_alpha.cpp
   time/integrator_parameters.cpp
   time/newmark.cpp

@@ -71,6 +71,7 @@ std::string twoNodeDeck(const std::string& conditions, const std::string& integr
     <Parameter name="Young's Modulus" type="double" value="3.0e10"/>
     <Parameter name="Shear Modulus" type="double" value="1.25e10"/>
   </ParameterList>
+  <ParameterList name="Fracture"><Parameter name="Enabled" type="bool" value="false"/></ParameterList>
 )xml" << conditions
        << R"xml(  <ParameterList name="Time Integrator">
 )xml" << integrator

@@ -11,6 +11,7 @@
 #include "fracsim/parallel/link_system.hpp"
 #include "fracsim/parallel/partition.hpp"
 #include "fracsim/registry.hpp"
+#include "fracsim/time/fracture_state.hpp"
 #include "fracsim/time/integrator.hpp"
 
 #include <Teuchos_DefaultMpiComm.hpp>
@@ -115,9 +116,13 @@ int runDeck(const std::string& deckPath, MPI_Comm comm, std::ostream& log) {
           << " scheme is not implemented yet, so no time step was taken\n";
     return 0;
   }
-  IntegratorContext context{model, system, output, log};
+  FractureState fracture(model, system);
+  IntegratorContext context{model, system, output, fracture, log};
   integrator->run(context);
-  output.finish(intact, never);
+  output.finish(fracture.broken(), fracture.breakTime());
+  if (root && fracture.enabled())
+    log << "fracsim: " << std::count(fracture.broken().begin(), fracture.broken().end(), 1)
+        << " of " << model.lattice.numLinks() << " links broke\n";
   directory.commit();
   if (root)
     log << "fracsim: wrote the results to " << directory.directory() << "/\n";

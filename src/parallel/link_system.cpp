@@ -1,10 +1,12 @@
 #include "fracsim/parallel/link_system.hpp"
 
 #include "fracsim/physics/energy_consistent_link.hpp"
+#include "fracsim/physics/fracture.hpp"
 #include "fracsim/physics/reissner_link.hpp"
 
 #include <Sacado.hpp>
 
+#include <Teuchos_DefaultMpiComm.hpp>
 #include <Teuchos_OrdinalTraits.hpp>
 
 #include <algorithm>
@@ -70,6 +72,8 @@ LinkSystem::LinkSystem(const Lattice& lattice, const Material& material,
   linkNodes_ = Kokkos::View<int* [2], DeviceType>("link nodes", numLocalLinks);
   linkSection_ = Kokkos::View<double* [6], DeviceType>("link sections", numLocalLinks);
   linkIntact_ = Kokkos::View<int*, DeviceType>("link intact", numLocalLinks);
+  linkThreshold_ = Kokkos::View<double* [2], DeviceType>("link thresholds", numLocalLinks);
+  Kokkos::deep_copy(linkThreshold_, 1.0e300); // no failure until thresholds are set
   linkCountsEnergy_ = Kokkos::View<int*, DeviceType>("link counts energy", numLocalLinks);
   auto nodesHost = Kokkos::create_mirror_view(linkNodes_);
   auto sectionHost = Kokkos::create_mirror_view(linkSection_);
@@ -176,6 +180,16 @@ void LinkSystem::setBrokenLinks(const std::vector<char>& broken) {
   for (std::size_t i = 0; i < localLinks_.size(); ++i)
     host(i) = broken[localLinks_[i]] ? 0 : 1;
   Kokkos::deep_copy(linkIntact_, host);
+}
+
+void LinkSystem::setThresholds(const std::vector<double>& criticalStrain,
+                               const std::vector<double>& criticalRotation) {
+  auto host = Kokkos::create_mirror_view(linkThreshold_);
+  for (std::size_t i = 0; i < localLinks_.size(); ++i) {
+    host(i, 0) = criticalStrain[localLinks_[i]];
+    host(i, 1) = criticalRotation[localLinks_[i]];
+  }
+  Kokkos::deep_copy(linkThreshold_, host);
 }
 
 void LinkSystem::gather(const Vector& d) const {
@@ -399,6 +413,57 @@ void LinkSystem::stressAveragedForce(const Vector& dOld, const Vector& dNew, dou
   }
   if (tangent)
     tangent->fillComplete();
+}
+
+std::vector<LinkSystem::Failure> LinkSystem::findFailures(const Vector& d) const {
+  gather(d);
+  const auto nodes = linkNodes_;
+  const auto sections = linkSection_;
+  const auto intact = linkIntact_;
+  const auto counts = linkCountsEnergy_;
+  const auto thresholds = linkThreshold_;
+  Kokkos::View<double*, DeviceType> index("fracture index", nodes.extent(0));
+  Kokkos::View<double*, DeviceType> energy("fracture energy", nodes.extent(0));
+  {
+    const auto x = overlapDisplacement_->getLocalViewDevice(Tpetra::Access::ReadOnly);
+    Kokkos::parallel_for(
+        "fracture criterion", Kokkos::RangePolicy<ExecutionSpace>(0, nodes.extent(0)),
+        KOKKOS_LAMBDA(const int k) {
+          index(k) = 0.0;
+          if (!intact(k) || !counts(k))
+            return;
+          double dofs[6];
+          LinkSection section;
+          gatherLink(k, nodes, sections, x, dofs, section);
+          const LinkStrains strains = linkStrains(section, dofs);
+          index(k) = fractureIndex(strains, dofs[2], dofs[5], thresholds(k, 0), thresholds(k, 1));
+          energy(k) = linkEnergy(section, strains);
+        });
+  }
+  const auto indexHost = Kokkos::create_mirror_view_and_copy(Kokkos::HostSpace(), index);
+  const auto energyHost = Kokkos::create_mirror_view_and_copy(Kokkos::HostSpace(), energy);
+  std::vector<double> local; // (link, index, energy) triples of this rank's failures
+  for (std::size_t i = 0; i < localLinks_.size(); ++i)
+    if (indexHost(i) >= 1.0)
+      local.insert(local.end(), {static_cast<double>(localLinks_[i]), indexHost(i), energyHost(i)});
+  const int size = comm_->getSize();
+  int count = static_cast<int>(local.size());
+  std::vector<int> perRank(static_cast<std::size_t>(size)),
+      offsets(static_cast<std::size_t>(size), 0);
+  Teuchos::gatherAll(*comm_, 1, &count, size, perRank.data());
+  for (int r = 1; r < size; ++r)
+    offsets[r] = offsets[r - 1] + perRank[r - 1];
+  std::vector<double> all(static_cast<std::size_t>(offsets.back() + perRank.back()));
+  const auto mpi = Teuchos::rcp_dynamic_cast<const Teuchos::MpiComm<int>>(comm_);
+  MPI_Allgatherv(local.data(), count, MPI_DOUBLE, all.data(), perRank.data(), offsets.data(),
+                 MPI_DOUBLE, *mpi->getRawMpiComm());
+  std::vector<Failure> failures;
+  for (std::size_t i = 0; i + 2 < all.size(); i += 3)
+    failures.push_back({static_cast<int>(all[i]), all[i + 1], all[i + 2]});
+  std::sort(failures.begin(), failures.end(), [](const Failure& a, const Failure& b) {
+    return a.index > b.index || (a.index == b.index && a.link < b.link);
+  });
+  return failures;
 }
 
 void LinkSystem::addToTangent(CrsMatrix& tangent, const Vector& diagonal, double factor,

@@ -20,6 +20,10 @@ Teuchos::ParameterList fractureValidParameters() {
   declareInt(list, "Seed", 1,
              "Seed of the thresholds; each link draws from (seed, link id), whatever the ranks",
              nonNegative());
+  declareInt(list, "Maximum Breaks Per Solve", 1,
+             "Implicit and static schemes: the most critical links broken (at most this many) "
+             "before the step is solved again, until no intact link violates the criterion",
+             closed(1, 1.0e9));
   return list;
 }
 
@@ -29,7 +33,52 @@ FractureParameters readFractureParameters(const Teuchos::ParameterList& list) {
           list.get<double>("Critical Strain Std Dev"),
           list.get<double>("Critical Rotation Mean"),
           list.get<double>("Critical Rotation Std Dev"),
-          list.get<int>("Seed")};
+          list.get<int>("Seed"),
+          list.get<int>("Maximum Breaks Per Solve")};
+}
+
+namespace {
+
+/// splitmix64: a well-mixed 64-bit hash of a counter.
+std::uint64_t mix(std::uint64_t x) {
+  x += 0x9e3779b97f4a7c15ULL;
+  x = (x ^ (x >> 30)) * 0xbf58476d1ce4e5b9ULL;
+  x = (x ^ (x >> 27)) * 0x94d049bb133111ebULL;
+  return x ^ (x >> 31);
+}
+
+/// A uniform number in (0, 1) from (seed, link, stream, draw).
+double uniform(std::uint64_t seed, std::uint64_t link, std::uint64_t stream, std::uint64_t draw) {
+  const std::uint64_t bits = mix(mix(mix(mix(seed) ^ link) ^ stream) ^ draw);
+  return (static_cast<double>(bits >> 11) + 0.5) * 0x1.0p-53;
+}
+
+/// A Gaussian of `mean` and `deviation` truncated to positive values (redrawn until positive).
+double truncatedGaussian(double mean, double deviation, std::uint64_t seed, std::uint64_t link,
+                         std::uint64_t stream) {
+  if (deviation == 0.0)
+    return mean;
+  for (std::uint64_t draw = 0;; draw += 2) {
+    const double u1 = uniform(seed, link, stream, draw), u2 = uniform(seed, link, stream, draw + 1);
+    const double value =
+        mean + deviation * std::sqrt(-2.0 * std::log(u1)) * std::cos(2.0 * M_PI * u2);
+    if (value > 0.0)
+      return value;
+  }
+}
+
+} // namespace
+
+void drawThresholds(const FractureParameters& p, int numLinks, std::vector<double>& criticalStrain,
+                    std::vector<double>& criticalRotation) {
+  criticalStrain.resize(static_cast<std::size_t>(numLinks));
+  criticalRotation.resize(static_cast<std::size_t>(numLinks));
+  const auto seed = static_cast<std::uint64_t>(p.seed);
+  for (int k = 0; k < numLinks; ++k) {
+    criticalStrain[k] = truncatedGaussian(p.criticalStrainMean, p.criticalStrainStdDev, seed, k, 1);
+    criticalRotation[k] =
+        truncatedGaussian(p.criticalRotationMean, p.criticalRotationStdDev, seed, k, 2);
+  }
 }
 
 } // namespace fracsim

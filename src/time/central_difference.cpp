@@ -11,6 +11,7 @@
 #include "fracsim/io/parameters.hpp"
 #include "fracsim/registry.hpp"
 #include "fracsim/time/dynamic_state.hpp"
+#include "fracsim/time/fracture_state.hpp"
 
 #include <cmath>
 #include <ostream>
@@ -95,6 +96,8 @@ public:
       }
       increment.update(dt, halfVelocity, 0.0);
       s.d.update(1.0, increment, 1.0);
+      // Links that violate the criterion break at the end of the step (all of them).
+      c.fracture.breakLinks(s.d, next, 0);
 
       // Forces at t_{n+1}, then the next half-step velocity.
       s.energy.stored = c.system.internalForce(s.d, internal);

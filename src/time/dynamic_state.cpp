@@ -3,6 +3,7 @@
 #include "fracsim/app/simulation.hpp"
 #include "fracsim/io/run_output.hpp"
 #include "fracsim/loads/conditions.hpp"
+#include "fracsim/time/fracture_state.hpp"
 
 #include <algorithm>
 #include <cmath>
@@ -98,7 +99,9 @@ void DynamicState::write(double t, const Vector& internalForce) const {
   state.displacement = &displacement;
   state.velocity = &velocity;
   state.internalForce = &force;
+  state.linkBroken = &context.fracture.broken();
   state.energy = energy;
+  state.energy.fracture = context.fracture.energy();
   context.output.write(state);
 }
 

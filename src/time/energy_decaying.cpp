@@ -14,6 +14,7 @@
 #include "fracsim/registry.hpp"
 #include "fracsim/solvers/nonlinear_solver.hpp"
 #include "fracsim/time/dynamic_state.hpp"
+#include "fracsim/time/fracture_state.hpp"
 
 #include <ostream>
 #include <sstream>
@@ -139,7 +140,16 @@ public:
         for (int row : s.constrainedRows)
           xv(row, 0) = pv(row, 0);
       }
-      const SolveReport report = solver.solve(step, x, prescribed);
+      SolveReport report = solver.solve(step, x, prescribed);
+      // Break the most critical links and solve the step again, until none violates.
+      while (report.converged &&
+             c.fracture.breakLinks(x, next, c.fracture.maxBreaksPerSolve(), false) > 0) {
+        const double withLinks = s.energy.stored;
+        s.energy.stored = c.system.internalForce(s.d, internal);
+        c.fracture.addEnergy(withLinks - s.energy.stored);
+        step.prepare(loadMid, internal);
+        report = solver.solve(step, x, prescribed);
+      }
       if (!report.converged) {
         std::ostringstream message;
         message << "Energy Decaying: step " << n + 1 << " (t = " << next

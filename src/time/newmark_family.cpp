@@ -2,6 +2,7 @@
 
 #include "fracsim/app/simulation.hpp"
 #include "fracsim/solvers/nonlinear_solver.hpp"
+#include "fracsim/time/fracture_state.hpp"
 
 #include <cmath>
 #include <ostream>
@@ -122,7 +123,17 @@ void runNewmarkFamily(IntegratorContext& c, const NewmarkCoefficients& k,
       for (int row : s.constrainedRows)
         xv(row, 0) = pv(row, 0);
     }
-    const SolveReport report = solver.solve(step, x, prescribed);
+    SolveReport report = solver.solve(step, x, prescribed);
+    // Break the most critical links and solve the step again, until none violates; the
+    // start-of-step forces then lose the broken links too.
+    while (report.converged &&
+           c.fracture.breakLinks(x, next, c.fracture.maxBreaksPerSolve(), false) > 0) {
+      const double withLinks = s.energy.stored;
+      s.energy.stored = c.system.internalForce(s.d, internal);
+      c.fracture.addEnergy(withLinks - s.energy.stored);
+      step.prepare(internal, damping, load, nextLoad);
+      report = solver.solve(step, x, prescribed);
+    }
     if (!report.converged) {
       std::ostringstream message;
       message << scheme << ": step " << n + 1 << " (t = " << next << " s) did not converge in "

@@ -11,6 +11,7 @@
 #include "fracsim/registry.hpp"
 #include "fracsim/solvers/nonlinear_solver.hpp"
 #include "fracsim/solvers/static_problem.hpp"
+#include "fracsim/time/fracture_state.hpp"
 #include "fracsim/time/integrator.hpp"
 
 #include <cmath>
@@ -73,7 +74,9 @@ public:
       state.time = t;
       state.displacement = &displacement;
       state.internalForce = &force;
+      state.linkBroken = &c.fracture.broken();
       state.energy = energy;
+      state.energy.fracture = c.fracture.energy();
       c.output.write(state);
     };
     write(0.0);
@@ -93,7 +96,15 @@ public:
             if (constrained[3 * static_cast<std::size_t>(ownedNodes[i]) + d])
               xv(3 * i + d, 0) = pv(3 * i + d, 0);
       }
-      const SolveReport report = solver.solve(problem, x, prescribed);
+      SolveReport report = solver.solve(problem, x, prescribed);
+      // Break the most critical links and solve the step again, until none violates.
+      int resolves = 0;
+      while (report.converged && c.fracture.breakLinks(x, t, c.fracture.maxBreaksPerSolve()) > 0) {
+        report = solver.solve(problem, x, prescribed);
+        ++resolves;
+      }
+      if (root && resolves > 0)
+        c.log << "fracsim: load step " << k << ": " << resolves << " re-solves after links broke\n";
       if (!report.converged) {
         std::ostringstream message;
         message << "Static: load step " << k << " of " << steps << " (t = " << t

@@ -15,6 +15,9 @@
     <Parameter name="Shear Modulus" type="double" value="1.25e10"/>
     <Parameter name="Density" type="double" value="2400.0"/>
   </ParameterList>
+  <ParameterList name="Fracture">
+    <Parameter name="Enabled" type="bool" value="false"/>
+  </ParameterList>
   <ParameterList name="Boundary Conditions">
     <ParameterList name="bottom">
       <Parameter name="Region" type="Array(double)" value="{0.0, 0.0, 0.04, 0.0015}"/>

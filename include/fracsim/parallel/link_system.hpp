@@ -50,6 +50,21 @@ public:
   /// Marks broken links (one flag per global link): they carry no force and no stiffness.
   void setBrokenLinks(const std::vector<char>& broken);
 
+  /// Sets the fracture thresholds eps_cr and psi_cr of every link (per global link).
+  void setThresholds(const std::vector<double>& criticalStrain,
+                     const std::vector<double>& criticalRotation);
+
+  /// An intact link whose fracture index reached 1 in the state d.
+  struct Failure {
+    int link = 0;        ///< global id
+    double index = 0.0;  ///< P_ij >= 1
+    double energy = 0.0; ///< stored energy W at d [J]
+  };
+
+  /// Every intact link with P_ij >= 1 at d, most critical first (ties by id), the same list on
+  /// every rank (collective).
+  std::vector<Failure> findFailures(const Vector& d) const;
+
   /// Internal force on the owned dofs for the owned displacement `d`; returns the stored energy
   /// of all intact links (collective).
   double internalForce(const Vector& d, Vector& force) const;
@@ -97,6 +112,7 @@ private:
   Kokkos::View<int* [2], DeviceType> linkNodes_;        ///< local node indices of each local link
   Kokkos::View<double* [6], DeviceType> linkSection_;   ///< l, e_x, e_y, EA, GA_s, EI
   Kokkos::View<int*, DeviceType> linkIntact_;           ///< 1 intact, 0 broken
+  Kokkos::View<double* [2], DeviceType> linkThreshold_; ///< eps_cr, psi_cr per local link
   Kokkos::View<int*, DeviceType> linkCountsEnergy_;     ///< 1 when this rank owns the link
   Kokkos::View<int*, DeviceType> dofConstrained_;       ///< per overlap dof
   Kokkos::View<int*, DeviceType> ownedConstrainedDofs_; ///< local rows of constrained owned dofs

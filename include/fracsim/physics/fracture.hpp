@@ -1,8 +1,14 @@
 #pragma once
-// Parameters of the brittle link-failure criterion (MODEL.md section 3). The criterion itself
-// lands with the fracture issue.
+// The brittle link-failure criterion of MODEL.md section 3 and its random thresholds.
 
+#include "fracsim/physics/reissner_link.hpp"
+
+#include <Kokkos_Macros.hpp>
 #include <Teuchos_ParameterList.hpp>
+
+#include <cmath>
+#include <cstdint>
+#include <vector>
 
 namespace fracsim {
 
@@ -14,7 +20,28 @@ struct FractureParameters {
   double criticalRotationMean = 0.0;   ///< mean of psi_cr [rad]
   double criticalRotationStdDev = 0.0; ///< standard deviation of psi_cr [rad]
   int seed = 1;
+  int maxBreaksPerSolve = 1; ///< implicit and static: links broken before each re-solve
 };
+
+/// The stretch strain eps = lambda - 1, lambda = ((1 + Sigma)^2 + Gamma^2)^(1/2), written
+/// without cancellation: eps = (2 Sigma + Sigma^2 + Gamma^2) / (lambda + 1).
+KOKKOS_INLINE_FUNCTION double stretchStrain(const LinkStrains& e) {
+  const double lambda = std::sqrt((1.0 + e.axial) * (1.0 + e.axial) + e.shear * e.shear);
+  return (2.0 * e.axial + e.axial * e.axial + e.shear * e.shear) / (lambda + 1.0);
+}
+
+/// P_ij = (max(eps, 0) / eps_cr)^2 + |psi_i - psi_j| / psi_cr: the link breaks when P >= 1.
+KOKKOS_INLINE_FUNCTION double fractureIndex(const LinkStrains& e, double psi1, double psi2,
+                                            double criticalStrain, double criticalRotation) {
+  const double tension = std::fmax(stretchStrain(e), 0.0) / criticalStrain;
+  return tension * tension + std::fabs(psi1 - psi2) / criticalRotation;
+}
+
+/// The thresholds eps_cr and psi_cr of every link: Gaussians truncated to positive values,
+/// drawn from (seed, link id) by a counter-based generator, so that they do not depend on the
+/// number of ranks or on the order of the links.
+void drawThresholds(const FractureParameters& parameters, int numLinks,
+                    std::vector<double>& criticalStrain, std::vector<double>& criticalRotation);
 
 /// The valid Fracture list.
 Teuchos::ParameterList fractureValidParameters();

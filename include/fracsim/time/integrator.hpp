@@ -10,6 +10,7 @@
 namespace fracsim {
 
 struct Model;
+class FractureState;
 class LinkSystem;
 class RunOutput;
 
@@ -25,7 +26,8 @@ struct IntegratorContext {
   const Model& model;
   LinkSystem& system;
   RunOutput& output;
-  std::ostream& log; ///< progress messages (rank 0 writes)
+  FractureState& fracture; ///< broken links; schemes break links through it
+  std::ostream& log;       ///< progress messages (rank 0 writes)
 };
 
 /// A time-stepping scheme.

@@ -1,0 +1,50 @@
+#pragma once
+// Which links are broken, since when, and the energy they took with them (MODEL.md section 3),
+// shared by every integrator of a run.
+
+#include "fracsim/parallel/link_system.hpp"
+
+#include <vector>
+
+namespace fracsim {
+
+struct Model;
+
+/// The fracture state of a run: thresholds, broken flags, break times and fracture energy.
+class FractureState {
+public:
+  /// Draws the thresholds (or takes those of File geometry) and gives them to `system`.
+  FractureState(const Model& model, LinkSystem& system);
+
+  /// Whether Fracture/Enabled is on.
+  bool enabled() const { return enabled_; }
+
+  /// Breaks the intact links that violate the criterion at d, most critical first, at most
+  /// `cap` of them (cap <= 0: all), at time t; with `bookEnergy`, books their stored energy at d
+  /// as fracture dissipation. Returns how many broke (the same on every rank; collective).
+  int breakLinks(const Vector& d, double t, int cap, bool bookEnergy = true);
+
+  /// Books fracture dissipation measured by the caller: implicit schemes re-solve a step
+  /// without the broken links, so what the links take with them is their energy at the start
+  /// of the step, W_n(with them) - W_n(without them).
+  void addEnergy(double energy) { energy_ += energy; }
+
+  /// One flag per global link.
+  const std::vector<char>& broken() const { return broken_; }
+  /// Break time per global link (meaningless for intact links) [s].
+  const std::vector<double>& breakTime() const { return breakTime_; }
+  /// Energy stored in the links when they broke [J].
+  double energy() const { return energy_; }
+  /// The cap of breaks before a re-solve (implicit and static schemes).
+  int maxBreaksPerSolve() const { return maxBreaksPerSolve_; }
+
+private:
+  LinkSystem& system_;
+  bool enabled_ = false;
+  int maxBreaksPerSolve_ = 1;
+  std::vector<char> broken_;
+  std::vector<double> breakTime_;
+  double energy_ = 0.0;
+};
+
+} // namespace fracsim

@@ -1,0 +1,41 @@
+#include "fracsim/time/fracture_state.hpp"
+
+#include "fracsim/app/simulation.hpp"
+
+namespace fracsim {
+
+FractureState::FractureState(const Model& model, LinkSystem& system)
+    : system_(system), enabled_(model.fracture.enabled),
+      maxBreaksPerSolve_(model.fracture.maxBreaksPerSolve),
+      broken_(static_cast<std::size_t>(model.lattice.numLinks()), 0),
+      breakTime_(broken_.size(), 0.0) {
+  if (!enabled_)
+    return;
+  std::vector<double> strain, rotation;
+  if (!model.lattice.criticalStrain.empty()) {
+    strain = model.lattice.criticalStrain;
+    rotation = model.lattice.criticalRotation;
+  } else {
+    drawThresholds(model.fracture, model.lattice.numLinks(), strain, rotation);
+  }
+  system_.setThresholds(strain, rotation);
+}
+
+int FractureState::breakLinks(const Vector& d, double t, int cap, bool bookEnergy) {
+  if (!enabled_)
+    return 0;
+  const auto failures = system_.findFailures(d);
+  const int count = cap > 0 ? std::min<int>(cap, static_cast<int>(failures.size()))
+                            : static_cast<int>(failures.size());
+  for (int i = 0; i < count; ++i) {
+    broken_[failures[i].link] = 1;
+    breakTime_[failures[i].link] = t;
+    if (bookEnergy)
+      energy_ += failures[i].energy;
+  }
+  if (count > 0)
+    system_.setBrokenLinks(broken_);
+  return count;
+}
+
+} // namespace fracsim
