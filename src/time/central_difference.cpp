@@ -4,7 +4,7 @@
 //   d_{n+1} = d_n + dt v_{n+1/2},
 // started by a half step v_{1/2} = v_0 + dt/2 M^-1 (F_ext(0) - F_int(d_0) - C v_0). Prescribed
 // dofs follow their values; their velocity is the difference quotient. Outputs carry
-// v_n = (v_{n-1/2} + v_{n+1/2}) / 2.
+// v_n = (v_{n-1/2} + v_{n+1/2}) / 2, and the kinetic energy 1/2 v_{n-1/2}' M v_{n+1/2}.
 
 #include "fracsim/app/simulation.hpp"
 #include "fracsim/input_error.hpp"
@@ -67,7 +67,8 @@ public:
     // Every vector of the loop is allocated here, once.
     Vector internal(map), external(map), damping(map), prescribed(map), halfVelocity(map),
         nextExternal(map), previousHalf(map), reaction(map), nextReaction(map), increment(map),
-        accelerationNext(map), meanExternal(map), meanReaction(map);
+        accelerationNext(map), meanExternal(map), meanReaction(map), prescribedAhead(map),
+        momentum(map);
     const int interval = c.model.output.interval;
 
     s.energy.stored = c.system.internalForce(s.d, internal);
@@ -96,8 +97,6 @@ public:
       }
       increment.update(dt, halfVelocity, 0.0);
       s.d.update(1.0, increment, 1.0);
-      // Links that violate the criterion break at the end of the step (all of them).
-      c.fracture.breakLinks(s.d, next, 0);
 
       // Forces at t_{n+1}, then the next half-step velocity.
       s.energy.stored = c.system.internalForce(s.d, internal);
@@ -105,23 +104,42 @@ public:
       s.dampingForce(halfVelocity, damping);
       previousHalf.update(1.0, halfVelocity, 0.0);
       acceleration(nextExternal, internal, damping, accelerationNext);
-      halfVelocity.update(dt, accelerationNext, 1.0);
+      // Links that violate the criterion break at the end of the step (all of them). What they
+      // take with them is the drop of the leapfrog's energy 1/2 v_{n+1/2}' M v_{n+3/2} + W that
+      // removing them causes, which books the break exactly in the scheme's own energy.
+      if (c.fracture.breakLinks(s.d, next, 0, false) > 0) {
+        auto leapfrogEnergy = [&]() {
+          halfVelocity.update(1.0, previousHalf, dt, accelerationNext, 0.0);
+          momentum.elementWiseMultiply(1.0, s.mass, previousHalf, 0.0);
+          return 0.5 * momentum.dot(halfVelocity) + s.energy.stored;
+        };
+        const double before = leapfrogEnergy();
+        s.energy.stored = c.system.internalForce(s.d, internal);
+        acceleration(nextExternal, internal, damping, accelerationNext);
+        c.fracture.addEnergy(before - leapfrogEnergy());
+      }
+      halfVelocity.update(1.0, previousHalf, dt, accelerationNext, 0.0);
 
       // Energy terms over [t_n, t_{n+1}]: trapezoidal power of loads, damping at mid-step.
       meanExternal.update(0.5, external, 0.5, nextExternal, 0.0);
       s.energy.externalWork += meanExternal.dot(increment);
       s.energy.damping += damping.dot(increment);
-      // Work of the supports on prescribed dofs: reaction = M a + C v + F_int - F_ext there.
-      {
+      // Work of the supports on prescribed dofs: the reaction M a + F_int - F_ext there, with
+      // the acceleration of the prescribed motion, (p(t_{n+2}) - 2 p(t_{n+1}) + p(t_n)) / dt^2.
+      if (!s.constrainedRows.empty()) {
+        s.prescribedValues(next + dt, prescribedAhead);
         nextReaction.putScalar(0.0);
         const auto r = nextReaction.getLocalViewHost(Tpetra::Access::ReadWrite);
         const auto m = s.mass.getLocalViewHost(Tpetra::Access::ReadOnly);
-        const auto vh = halfVelocity.getLocalViewHost(Tpetra::Access::ReadOnly);
+        const auto ahead = prescribedAhead.getLocalViewHost(Tpetra::Access::ReadOnly);
+        const auto dv = s.d.getLocalViewHost(Tpetra::Access::ReadOnly);
         const auto vp = previousHalf.getLocalViewHost(Tpetra::Access::ReadOnly);
         const auto fi = internal.getLocalViewHost(Tpetra::Access::ReadOnly);
         const auto fe = nextExternal.getLocalViewHost(Tpetra::Access::ReadOnly);
-        for (int row : s.constrainedRows)
-          r(row, 0) = m(row, 0) * (vh(row, 0) - vp(row, 0)) / dt + fi(row, 0) - fe(row, 0);
+        for (int row : s.constrainedRows) {
+          const double velocityAhead = (ahead(row, 0) - dv(row, 0)) / dt;
+          r(row, 0) = m(row, 0) * (velocityAhead - vp(row, 0)) / dt + fi(row, 0) - fe(row, 0);
+        }
       }
       meanReaction.update(0.5, reaction, 0.5, nextReaction, 0.0);
       s.energy.externalWork += meanReaction.dot(increment);
@@ -133,7 +151,10 @@ public:
         // Velocity at t_{n+1} as the mean of the half steps around it.
         s.v.update(0.5, previousHalf, 0.5, halfVelocity, 0.0);
         s.a.update(1.0, accelerationNext, 0.0);
-        s.energy.kinetic = s.kineticEnergy(s.v);
+        // The leapfrog's own kinetic energy, 1/2 v_{n-1/2}' M v_{n+1/2}: with it the energy of a
+        // linear lattice is conserved exactly (the mean velocity's is off by (omega dt / 2)^2).
+        momentum.elementWiseMultiply(1.0, s.mass, previousHalf, 0.0);
+        s.energy.kinetic = 0.5 * momentum.dot(halfVelocity);
         s.write(next, internal);
       }
       if (!std::isfinite(s.energy.stored))
