@@ -25,6 +25,8 @@
 #include <Thyra_TpetraLinearOp.hpp>
 #include <Thyra_TpetraThyraWrappers.hpp>
 #include <Tpetra_Core.hpp>
+#include "mpi_benchmark_main.hpp"
+
 #include <benchmark/benchmark.h>
 
 #include <algorithm>
@@ -197,32 +199,7 @@ BENCHMARK(NewtonIteration)->Args({100000, 1})->Iterations(2)->Unit(benchmark::kM
 
 int main(int argc, char** argv) {
   Tpetra::ScopeGuard tpetra(&argc, &argv);
-  int rank = 0, size = 1;
-  MPI_Comm_rank(MPI_COMM_WORLD, &rank);
-  MPI_Comm_size(MPI_COMM_WORLD, &size);
-  // Only rank 0 writes the result file.
-  std::vector<char*> arguments(argv, argv + argc);
-  if (rank != 0)
-    arguments.erase(std::remove_if(arguments.begin() + 1, arguments.end(),
-                                   [](const char* a) {
-                                     return std::string(a).rfind("--benchmark_out", 0) == 0;
-                                   }),
-                    arguments.end());
-  int count = static_cast<int>(arguments.size());
-  benchmark::Initialize(&count, arguments.data());
-  benchmark::AddCustomContext("mpi_ranks", std::to_string(size));
-  benchmark::AddCustomContext("kokkos_backend", ExecutionSpace::name());
-  if (rank == 0) {
-    benchmark::RunSpecifiedBenchmarks();
-  } else {
-    // The other ranks take part in every collective call but report nothing.
-    std::ofstream null("/dev/null");
-    benchmark::ConsoleReporter quiet;
-    quiet.SetOutputStream(&null);
-    quiet.SetErrorStream(&null);
-    benchmark::RunSpecifiedBenchmarks(&quiet);
-  }
-  benchmark::Shutdown();
-  cache.clear();
+  fracsim::benchmarks::runOnAllRanks(argc, argv);
+  cache.clear(); // before Kokkos is finalised
   return 0;
 }

@@ -1,5 +1,6 @@
 // Whole time steps through the program on Voronoi lattices of about 1e4 and 1e5 cells (2 mm
-// cells, a 2:1 block clamped along its bottom and kicked upwards), on however many MPI ranks it
+// cells, a 2:1 block clamped along its bottom and kicked upwards at 1 cm/s: strains of order
+// 3e-6, so fracture is checked at every step but nothing breaks), on however many MPI ranks it
 // is started with. Each measurement runs the deck for N and for 2N steps and takes the
 // difference, so that set-up and the final output do not count:
 //   CentralDifference: link-steps per second for the whole explicit step (import of the ghosts,
@@ -10,6 +11,8 @@
 #include "fracsim/app/simulation.hpp"
 
 #include <Tpetra_Core.hpp>
+#include "mpi_benchmark_main.hpp"
+
 #include <benchmark/benchmark.h>
 
 #include <algorithm>
@@ -45,7 +48,7 @@ std::string deck(int cells, const std::string& scheme, double dt, int steps) {
   <ParameterList name="Initial Conditions"><ParameterList name="kick">
     <Parameter name="Region" type="Array(double)" value="{0, 0.003, )xml"
        << width << ", " << height << R"xml(}"/>
-    <Parameter name="Velocity" type="Array(double)" value="{0.0, 1.0, 0.0}"/></ParameterList></ParameterList>
+    <Parameter name="Velocity" type="Array(double)" value="{0.0, 0.01, 0.0}"/></ParameterList></ParameterList>
   <ParameterList name="Time Integrator">
     <Parameter name="Type" type="string" value=")xml"
        << scheme << R"xml("/>
@@ -128,33 +131,16 @@ BENCHMARK(EnergyDecaying)
     ->Iterations(1)
     ->UseManualTime()
     ->Unit(benchmark::kMillisecond);
+BENCHMARK(EnergyDecaying)
+    ->Args({100000, 1})
+    ->Iterations(1)
+    ->UseManualTime()
+    ->Unit(benchmark::kMillisecond);
 
 } // namespace
 
 int main(int argc, char** argv) {
   Tpetra::ScopeGuard tpetra(&argc, &argv);
-  int size = 1;
-  MPI_Comm_size(MPI_COMM_WORLD, &size);
-  std::vector<char*> arguments(argv, argv + argc);
-  if (rank() != 0)
-    arguments.erase(std::remove_if(arguments.begin() + 1, arguments.end(),
-                                   [](const char* a) {
-                                     return std::string(a).rfind("--benchmark_out", 0) == 0;
-                                   }),
-                    arguments.end());
-  int count = static_cast<int>(arguments.size());
-  benchmark::Initialize(&count, arguments.data());
-  benchmark::AddCustomContext("mpi_ranks", std::to_string(size));
-  benchmark::AddCustomContext("kokkos_backend", Kokkos::DefaultExecutionSpace::name());
-  if (rank() == 0) {
-    benchmark::RunSpecifiedBenchmarks();
-  } else {
-    std::ofstream null("/dev/null");
-    benchmark::ConsoleReporter quiet;
-    quiet.SetOutputStream(&null);
-    quiet.SetErrorStream(&null);
-    benchmark::RunSpecifiedBenchmarks(&quiet);
-  }
-  benchmark::Shutdown();
+  fracsim::benchmarks::runOnAllRanks(argc, argv);
   return 0;
 }

@@ -5,6 +5,8 @@
 #include "fracsim/app/simulation.hpp"
 #include "fracsim/physics/fracture.hpp"
 
+#include "test_support.hpp"
+
 #include <gtest/gtest.h>
 #include <mpi.h>
 
@@ -19,35 +21,9 @@ using namespace fracsim;
 
 namespace {
 
-fs::path scratch(const std::string& name) {
-  int rank = 0, size = 1;
-  MPI_Comm_rank(MPI_COMM_WORLD, &rank);
-  MPI_Comm_size(MPI_COMM_WORLD, &size);
-  const fs::path dir =
-      fs::temp_directory_path() / ("fracsim_fracture_np" + std::to_string(size)) / name;
-  if (rank == 0) {
-    fs::remove_all(dir);
-    fs::create_directories(dir);
-  }
-  MPI_Barrier(MPI_COMM_WORLD);
-  return dir;
-}
+fs::path scratch(const std::string& name) { return fracsim::testing::scratch("fracture", name); }
 
-std::vector<std::vector<double>> readCsv(const fs::path& path) {
-  std::ifstream in(path);
-  std::string line;
-  std::getline(in, line);
-  std::vector<std::vector<double>> rows;
-  while (std::getline(in, line)) {
-    std::vector<double> row;
-    std::stringstream fields(line);
-    std::string field;
-    while (std::getline(fields, field, ','))
-      row.push_back(std::stod(field));
-    rows.push_back(row);
-  }
-  return rows;
-}
+using fracsim::testing::readCsv;
 
 int run(const fs::path& dir, const std::string& deck) {
   int rank = 0;

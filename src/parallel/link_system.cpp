@@ -148,6 +148,17 @@ LinkSystem::LinkSystem(const Lattice& lattice, const Material& material,
   graph_ = graph;
 }
 
+std::vector<double> hostCopy(const Vector& vector) {
+  const auto view = vector.getLocalViewHost(Tpetra::Access::ReadOnly);
+  return std::vector<double>(view.data(), view.data() + view.extent(0));
+}
+
+void LinkSystem::scatterOwned(const std::vector<double>& global, Vector& owned) const {
+  const auto view = owned.getLocalViewHost(Tpetra::Access::OverwriteAll);
+  for (std::size_t i = 0; i < ownedNodes_.size(); ++i)
+    for (int k = 0; k < 3; ++k) view(3 * i + k, 0) = global[3 * static_cast<std::size_t>(ownedNodes_[i]) + k];
+}
+
 Teuchos::RCP<CrsMatrix> LinkSystem::createMatrix() const {
   auto matrix = Teuchos::rcp(new CrsMatrix(graph_));
   matrix->fillComplete();
@@ -422,24 +433,35 @@ std::vector<LinkSystem::Failure> LinkSystem::findFailures(const Vector& d) const
   const auto intact = linkIntact_;
   const auto counts = linkCountsEnergy_;
   const auto thresholds = linkThreshold_;
-  Kokkos::View<double*, DeviceType> index("fracture index", nodes.extent(0));
-  Kokkos::View<double*, DeviceType> energy("fracture energy", nodes.extent(0));
+  if (failureIndex_.extent(0) != nodes.extent(0)) {
+    failureIndex_ = Kokkos::View<double*, DeviceType>("fracture index", nodes.extent(0));
+    failureEnergy_ = Kokkos::View<double*, DeviceType>("fracture energy", nodes.extent(0));
+  }
+  const auto index = failureIndex_;
+  const auto energy = failureEnergy_;
+  int localFailures = 0;
   {
     const auto x = overlapDisplacement_->getLocalViewDevice(Tpetra::Access::ReadOnly);
-    Kokkos::parallel_for(
+    Kokkos::parallel_reduce(
         "fracture criterion", Kokkos::RangePolicy<ExecutionSpace>(0, nodes.extent(0)),
-        KOKKOS_LAMBDA(const int k) {
+        KOKKOS_LAMBDA(const int k, int& failing) {
           index(k) = 0.0;
-          if (!intact(k) || !counts(k))
-            return;
+          if (!intact(k) || !counts(k)) return;
           double dofs[6];
           LinkSection section;
           gatherLink(k, nodes, sections, x, dofs, section);
           const LinkStrains strains = linkStrains(section, dofs);
           index(k) = fractureIndex(strains, dofs[2], dofs[5], thresholds(k, 0), thresholds(k, 1));
           energy(k) = linkEnergy(section, strains);
-        });
+          if (index(k) >= 1.0) ++failing;
+        },
+        localFailures);
   }
+  // Most steps break nothing: then one reduction is all the communication, and nothing is
+  // copied to the host.
+  int totalFailures = 0;
+  Teuchos::reduceAll(*comm_, Teuchos::REDUCE_SUM, 1, &localFailures, &totalFailures);
+  if (totalFailures == 0) return {};
   const auto indexHost = Kokkos::create_mirror_view_and_copy(Kokkos::HostSpace(), index);
   const auto energyHost = Kokkos::create_mirror_view_and_copy(Kokkos::HostSpace(), energy);
   std::vector<double> local; // (link, index, energy) triples of this rank's failures

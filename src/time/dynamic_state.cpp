@@ -10,23 +10,6 @@
 
 namespace fracsim {
 
-namespace {
-
-void scatterOwned(const std::vector<double>& global, const std::vector<int>& ownedNodes,
-                  Vector& owned) {
-  const auto view = owned.getLocalViewHost(Tpetra::Access::OverwriteAll);
-  for (std::size_t i = 0; i < ownedNodes.size(); ++i)
-    for (int k = 0; k < 3; ++k)
-      view(3 * i + k, 0) = global[3 * static_cast<std::size_t>(ownedNodes[i]) + k];
-}
-
-std::vector<double> hostCopy(const Vector& vector) {
-  const auto view = vector.getLocalViewHost(Tpetra::Access::ReadOnly);
-  return std::vector<double>(view.data(), view.data() + view.extent(0));
-}
-
-} // namespace
-
 DynamicState::DynamicState(IntegratorContext& c)
     : context(c), d(c.system.ownedMap()), v(c.system.ownedMap()), a(c.system.ownedMap()),
       mass(c.system.ownedMap()), inverseMass(c.system.ownedMap()) {
@@ -64,14 +47,13 @@ DynamicState::DynamicState(IntegratorContext& c)
 
 void DynamicState::externalForce(double t, Vector& force) const {
   const Model& model = context.model;
-  scatterOwned(externalForces(model.conditions, model.lattice.numNodes(), t),
-               context.system.ownedNodes(), force);
+  context.system.scatterOwned(externalForces(model.conditions, model.lattice.numNodes(), t), force);
 }
 
 void DynamicState::prescribedValues(double t, Vector& values) const {
   const Model& model = context.model;
-  scatterOwned(fracsim::prescribedValues(model.conditions, model.lattice.numNodes(), t),
-               context.system.ownedNodes(), values);
+  context.system.scatterOwned(
+      fracsim::prescribedValues(model.conditions, model.lattice.numNodes(), t), values);
 }
 
 double DynamicState::kineticEnergy(const Vector& velocity) const {

@@ -23,19 +23,6 @@ namespace fracsim {
 namespace {
 
 /// The values of a per-global-dof array at the owned dofs, into a Tpetra vector.
-void scatterOwned(const std::vector<double>& global, const std::vector<int>& ownedNodes,
-                  Vector& owned) {
-  const auto view = owned.getLocalViewHost(Tpetra::Access::OverwriteAll);
-  for (std::size_t i = 0; i < ownedNodes.size(); ++i)
-    for (int d = 0; d < 3; ++d)
-      view(3 * i + d, 0) = global[3 * static_cast<std::size_t>(ownedNodes[i]) + d];
-}
-
-std::vector<double> hostCopy(const Vector& v) {
-  const auto view = v.getLocalViewHost(Tpetra::Access::ReadOnly);
-  return std::vector<double>(view.data(), view.data() + view.extent(0));
-}
-
 /// Quasi-static load stepping with Newton at each step.
 class StaticIntegrator : public Integrator {
 public:
@@ -82,9 +69,8 @@ public:
     write(0.0);
     for (int k = 1; k <= steps; ++k) {
       const double t = finalTime * k / steps;
-      scatterOwned(prescribedValues(model.conditions, numNodes, t), ownedNodes, prescribed);
-      scatterOwned(externalForces(model.conditions, numNodes, t), ownedNodes,
-                   problem.externalForce());
+      c.system.scatterOwned(prescribedValues(model.conditions, numNodes, t), prescribed);
+      c.system.scatterOwned(externalForces(model.conditions, numNodes, t), problem.externalForce());
       previousX.update(1.0, x, 0.0);
       previousInternal.update(1.0, internal, 0.0);
       // Start from the prescribed values: Newton then never has to move constrained dofs.

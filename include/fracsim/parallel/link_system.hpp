@@ -18,6 +18,9 @@
 
 namespace fracsim {
 
+/// The values of a vector's owned entries, on the host.
+std::vector<double> hostCopy(const Vector& vector);
+
 /// Distributed links of one lattice and the kernels over them.
 class LinkSystem {
 public:
@@ -38,6 +41,9 @@ public:
   const std::vector<int>& ownedLinks() const { return ownedLinks_; }
   /// The communicator.
   const Teuchos::RCP<const Comm>& comm() const { return comm_; }
+
+  /// The owned entries of a per-global-dof array (3 per node), into `owned`.
+  void scatterOwned(const std::vector<double>& global, Vector& owned) const;
 
   /// A new matrix on the fixed Jacobian graph (owned rows, overlap columns).
   Teuchos::RCP<CrsMatrix> createMatrix() const;
@@ -124,6 +130,8 @@ private:
   mutable Kokkos::View<int*, DeviceType>
       ownedDiagonalOffset_; ///< of every owned dof, -1 when constrained
   mutable bool tangentOffsetsValid_ = false;
+  /// Fracture index and energy per local link, reused by every findFailures call.
+  mutable Kokkos::View<double*, DeviceType> failureIndex_, failureEnergy_;
 };
 
 } // namespace fracsim

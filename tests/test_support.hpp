@@ -1,0 +1,46 @@
+#pragma once
+// Helpers shared by the tests that run decks through the program.
+
+#include <mpi.h>
+
+#include <filesystem>
+#include <fstream>
+#include <sstream>
+#include <string>
+#include <vector>
+
+namespace fracsim::testing {
+
+/// An empty scratch folder shared by all ranks of MPI_COMM_WORLD, named after the suite, the
+/// number of ranks (so that the 1- and 2-rank runs of a test do not collide) and `name`.
+inline std::filesystem::path scratch(const std::string& suite, const std::string& name) {
+  int rank = 0, size = 1;
+  MPI_Comm_rank(MPI_COMM_WORLD, &rank);
+  MPI_Comm_size(MPI_COMM_WORLD, &size);
+  const auto dir = std::filesystem::temp_directory_path() /
+                   ("fracsim_" + suite + "_np" + std::to_string(size)) / name;
+  if (rank == 0) {
+    std::filesystem::remove_all(dir);
+    std::filesystem::create_directories(dir);
+  }
+  MPI_Barrier(MPI_COMM_WORLD);
+  return dir;
+}
+
+/// The numbers of a CSV file's rows after its header.
+inline std::vector<std::vector<double>> readCsv(const std::filesystem::path& path) {
+  std::ifstream in(path);
+  std::string line;
+  std::getline(in, line);
+  std::vector<std::vector<double>> rows;
+  while (std::getline(in, line)) {
+    std::vector<double> row;
+    std::stringstream fields(line);
+    std::string field;
+    while (std::getline(fields, field, ',')) row.push_back(std::stod(field));
+    rows.push_back(row);
+  }
+  return rows;
+}
+
+} // namespace fracsim::testing
