@@ -16,6 +16,7 @@
 #include "fracsim/solvers/nonlinear_solver.hpp"
 #include "fracsim/solvers/static_problem.hpp"
 
+#include "mpi_benchmark_main.hpp"
 #include <Stratimikos_DefaultLinearSolverBuilder.hpp>
 #include <Stratimikos_MueLuHelpers.hpp>
 #include <Teuchos_AbstractFactoryStd.hpp>
@@ -25,7 +26,6 @@
 #include <Thyra_TpetraLinearOp.hpp>
 #include <Thyra_TpetraThyraWrappers.hpp>
 #include <Tpetra_Core.hpp>
-#include "mpi_benchmark_main.hpp"
 
 #include <benchmark/benchmark.h>
 

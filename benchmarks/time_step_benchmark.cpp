@@ -10,8 +10,8 @@
 
 #include "fracsim/app/simulation.hpp"
 
-#include <Tpetra_Core.hpp>
 #include "mpi_benchmark_main.hpp"
+#include <Tpetra_Core.hpp>
 
 #include <benchmark/benchmark.h>
 

@@ -21,7 +21,9 @@ namespace fs = std::filesystem;
 namespace {
 
 /// A scratch folder per test and per process.
-fs::path scratch(const std::string& name) { return fracsim::testing::scratch("dynamics", name); }
+fs::path scratch(const std::string& name) {
+  return fracsim::testing::scratch("dynamics", name);
+}
 
 /// The rows of a CSV file after its header.
 using fracsim::testing::readCsv;
@@ -70,25 +72,7 @@ std::string twoNodeDeck(const std::string& conditions, const std::string& integr
 
 /// Runs deck text in `dir`; returns the exit status, and the error message in `message`.
 int run(const fs::path& dir, const std::string& deck, std::string* message = nullptr) {
-  int rank = 0;
-  MPI_Comm_rank(MPI_COMM_WORLD, &rank);
-  if (rank == 0)
-    std::ofstream(dir / "deck.xml") << deck;
-  MPI_Barrier(MPI_COMM_WORLD);
-  const auto cwd = fs::current_path();
-  fs::current_path(dir);
-  std::ostringstream log;
-  int status = 0;
-  try {
-    status = fracsim::runDeck((dir / "deck.xml").string(), MPI_COMM_WORLD, log);
-  } catch (const std::exception& e) {
-    status = 1;
-    if (message)
-      *message = e.what();
-  }
-  fs::current_path(cwd);
-  MPI_Barrier(MPI_COMM_WORLD);
-  return status;
+  return fracsim::testing::runDeckIn(dir, deck, message);
 }
 
 // The axial oscillator: node 0 clamped, node 1 free along x only; k = E h t / l, m = 1 kg.

@@ -21,27 +21,18 @@ using namespace fracsim;
 
 namespace {
 
-fs::path scratch(const std::string& name) { return fracsim::testing::scratch("fracture", name); }
+fs::path scratch(const std::string& name) {
+  return fracsim::testing::scratch("fracture", name);
+}
 
 using fracsim::testing::readCsv;
 
+/// Runs a deck; a thrown error fails the test with its message.
 int run(const fs::path& dir, const std::string& deck) {
-  int rank = 0;
-  MPI_Comm_rank(MPI_COMM_WORLD, &rank);
-  if (rank == 0)
-    std::ofstream(dir / "deck.xml") << deck;
-  MPI_Barrier(MPI_COMM_WORLD);
-  const auto cwd = fs::current_path();
-  fs::current_path(dir);
-  std::ostringstream log;
-  int status = 1;
-  try {
-    status = runDeck((dir / "deck.xml").string(), MPI_COMM_WORLD, log);
-  } catch (const std::exception& e) {
-    ADD_FAILURE() << e.what();
-  }
-  fs::current_path(cwd);
-  MPI_Barrier(MPI_COMM_WORLD);
+  std::string message;
+  const int status = fracsim::testing::runDeckIn(dir, deck, &message);
+  if (!message.empty())
+    ADD_FAILURE() << message;
   return status;
 }
 

@@ -1,6 +1,8 @@
 #pragma once
 // Helpers shared by the tests that run decks through the program.
 
+#include "fracsim/app/simulation.hpp"
+
 #include <mpi.h>
 
 #include <filesystem>
@@ -37,10 +39,36 @@ inline std::vector<std::vector<double>> readCsv(const std::filesystem::path& pat
     std::vector<double> row;
     std::stringstream fields(line);
     std::string field;
-    while (std::getline(fields, field, ',')) row.push_back(std::stod(field));
+    while (std::getline(fields, field, ','))
+      row.push_back(std::stod(field));
     rows.push_back(row);
   }
   return rows;
+}
+
+/// Writes `deck` into `dir` and runs it there on MPI_COMM_WORLD; returns the exit status, with
+/// the error in `message` when the run threw.
+inline int runDeckIn(const std::filesystem::path& dir, const std::string& deck,
+                     std::string* message = nullptr) {
+  int rank = 0;
+  MPI_Comm_rank(MPI_COMM_WORLD, &rank);
+  if (rank == 0)
+    std::ofstream(dir / "deck.xml") << deck;
+  MPI_Barrier(MPI_COMM_WORLD);
+  const auto cwd = std::filesystem::current_path();
+  std::filesystem::current_path(dir);
+  std::ostringstream log;
+  int status = 0;
+  try {
+    status = fracsim::runDeck((dir / "deck.xml").string(), MPI_COMM_WORLD, log);
+  } catch (const std::exception& e) {
+    status = 1;
+    if (message)
+      *message = e.what();
+  }
+  std::filesystem::current_path(cwd);
+  MPI_Barrier(MPI_COMM_WORLD);
+  return status;
 }
 
 } // namespace fracsim::testing

@@ -56,6 +56,24 @@ void DynamicState::prescribedValues(double t, Vector& values) const {
       fracsim::prescribedValues(model.conditions, model.lattice.numNodes(), t), values);
 }
 
+void DynamicState::predict(double dt, const Vector& prescribed, Vector& x) const {
+  x.update(1.0, d, dt, v, 0.0);
+  const auto xv = x.getLocalViewHost(Tpetra::Access::ReadWrite);
+  const auto pv = prescribed.getLocalViewHost(Tpetra::Access::ReadOnly);
+  for (int row : constrainedRows)
+    xv(row, 0) = pv(row, 0);
+}
+
+bool DynamicState::breakLinksAndRefresh(const Vector& x, double t, Vector& internal) {
+  auto& fracture = context.fracture;
+  if (fracture.breakLinks(x, t, fracture.maxBreaksPerSolve(), false) == 0)
+    return false;
+  const double withLinks = energy.stored;
+  energy.stored = context.system.internalForce(d, internal);
+  fracture.addEnergy(withLinks - energy.stored);
+  return true;
+}
+
 double DynamicState::kineticEnergy(const Vector& velocity) const {
   Vector momentum(velocity.getMap());
   momentum.elementWiseMultiply(1.0, mass, velocity, 0.0);

@@ -115,22 +115,11 @@ void runNewmarkFamily(IntegratorContext& c, const NewmarkCoefficients& k,
     s.externalForce(next, nextLoad);
     s.prescribedValues(next, prescribed);
     step.prepare(internal, damping, load, nextLoad);
-    // Predictor: constant velocity, prescribed dofs at their values.
-    x.update(1.0, s.d, dt, s.v, 0.0);
-    {
-      const auto xv = x.getLocalViewHost(Tpetra::Access::ReadWrite);
-      const auto pv = prescribed.getLocalViewHost(Tpetra::Access::ReadOnly);
-      for (int row : s.constrainedRows)
-        xv(row, 0) = pv(row, 0);
-    }
+    s.predict(dt, prescribed, x);
     SolveReport report = solver.solve(step, x, prescribed);
     // Break the most critical links and solve the step again, until none violates; the
     // start-of-step forces then lose the broken links too.
-    while (report.converged &&
-           c.fracture.breakLinks(x, next, c.fracture.maxBreaksPerSolve(), false) > 0) {
-      const double withLinks = s.energy.stored;
-      s.energy.stored = c.system.internalForce(s.d, internal);
-      c.fracture.addEnergy(withLinks - s.energy.stored);
+    while (report.converged && s.breakLinksAndRefresh(x, next, internal)) {
       step.prepare(internal, damping, load, nextLoad);
       report = solver.solve(step, x, prescribed);
     }

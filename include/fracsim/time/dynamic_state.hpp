@@ -31,6 +31,14 @@ public:
   void externalForce(double t, Vector& force) const;
   /// Prescribed values at time t into `values` (0 at free dofs).
   void prescribedValues(double t, Vector& values) const;
+  /// The Newton guess of an implicit step: constant velocity, d + dt v, with the constrained
+  /// dofs at their prescribed values.
+  void predict(double dt, const Vector& prescribed, Vector& x) const;
+  /// Breaks the links that violate the criterion at the converged x of an implicit step, books
+  /// what they take with them (their energy at the start of the step) and refreshes the
+  /// start-of-step internal force and stored energy; returns whether any broke (the step must
+  /// then be solved again).
+  bool breakLinksAndRefresh(const Vector& x, double t, Vector& internal);
   /// Kinetic energy 1/2 v' M v of the owned dofs, summed over ranks [J].
   double kineticEnergy(const Vector& velocity) const;
   /// Damping force C v into `force`.
