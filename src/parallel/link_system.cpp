@@ -156,7 +156,8 @@ std::vector<double> hostCopy(const Vector& vector) {
 void LinkSystem::scatterOwned(const std::vector<double>& global, Vector& owned) const {
   const auto view = owned.getLocalViewHost(Tpetra::Access::OverwriteAll);
   for (std::size_t i = 0; i < ownedNodes_.size(); ++i)
-    for (int k = 0; k < 3; ++k) view(3 * i + k, 0) = global[3 * static_cast<std::size_t>(ownedNodes_[i]) + k];
+    for (int k = 0; k < 3; ++k)
+      view(3 * i + k, 0) = global[3 * static_cast<std::size_t>(ownedNodes_[i]) + k];
 }
 
 Teuchos::RCP<CrsMatrix> LinkSystem::createMatrix() const {
@@ -260,6 +261,65 @@ double LinkSystem::internalForce(const Vector& d, Vector& force) const {
   double total = 0.0;
   Teuchos::reduceAll(*comm_, Teuchos::REDUCE_SUM, 1, &energy, &total);
   return total;
+}
+
+double LinkSystem::internalForceCheckingFracture(const Vector& d, Vector& force,
+                                                 int& failures) const {
+  gather(d);
+  force.putScalar(0.0);
+  const auto nodes = linkNodes_;
+  const auto sections = linkSection_;
+  const auto intact = linkIntact_;
+  const auto counts = linkCountsEnergy_;
+  const auto thresholds = linkThreshold_;
+  if (failureIndex_.extent(0) != nodes.extent(0)) {
+    failureIndex_ = Kokkos::View<double*, DeviceType>("fracture index", nodes.extent(0));
+    failureEnergy_ = Kokkos::View<double*, DeviceType>("fracture energy", nodes.extent(0));
+  }
+  const auto index = failureIndex_;
+  const auto linkEnergyAt = failureEnergy_;
+  const int numOwned = numOwnedNodes_;
+  double sums[2] = {0.0, 0.0}; // stored energy, failing links
+  {
+    const auto x = overlapDisplacement_->getLocalViewDevice(Tpetra::Access::ReadOnly);
+    const auto f = force.getLocalViewDevice(Tpetra::Access::ReadWrite);
+    double energy = 0.0;
+    int failing = 0;
+    Kokkos::parallel_reduce(
+        "link forces and fracture criterion",
+        Kokkos::RangePolicy<ExecutionSpace>(0, nodes.extent(0)),
+        KOKKOS_LAMBDA(const int k, double& sum, int& count) {
+          index(k) = 0.0;
+          if (!intact(k))
+            return;
+          double dofs[6], local[6];
+          LinkSection section;
+          gatherLink(k, nodes, sections, x, dofs, section);
+          LinkStrains strains;
+          const double w = linkForce(section, dofs, local, &strains);
+          if (counts(k)) {
+            sum += w;
+            index(k) = fractureIndex(strains, dofs[2], dofs[5], thresholds(k, 0), thresholds(k, 1));
+            linkEnergyAt(k) = w;
+            if (index(k) >= 1.0)
+              ++count;
+          }
+          for (int a = 0; a < 2; ++a) {
+            const int node = nodes(k, a);
+            if (node >= numOwned)
+              continue;
+            for (int i = 0; i < 3; ++i)
+              Kokkos::atomic_add(&f(3 * node + i, 0), local[3 * a + i]);
+          }
+        },
+        energy, failing);
+    sums[0] = energy;
+    sums[1] = failing;
+  }
+  double total[2] = {0.0, 0.0};
+  Teuchos::reduceAll(*comm_, Teuchos::REDUCE_SUM, 2, sums, total);
+  failures = static_cast<int>(total[1]);
+  return total[0];
 }
 
 void LinkSystem::computeTangentOffsets(const CrsMatrix& tangent) const {
@@ -446,14 +506,16 @@ std::vector<LinkSystem::Failure> LinkSystem::findFailures(const Vector& d) const
         "fracture criterion", Kokkos::RangePolicy<ExecutionSpace>(0, nodes.extent(0)),
         KOKKOS_LAMBDA(const int k, int& failing) {
           index(k) = 0.0;
-          if (!intact(k) || !counts(k)) return;
+          if (!intact(k) || !counts(k))
+            return;
           double dofs[6];
           LinkSection section;
           gatherLink(k, nodes, sections, x, dofs, section);
           const LinkStrains strains = linkStrains(section, dofs);
           index(k) = fractureIndex(strains, dofs[2], dofs[5], thresholds(k, 0), thresholds(k, 1));
           energy(k) = linkEnergy(section, strains);
-          if (index(k) >= 1.0) ++failing;
+          if (index(k) >= 1.0)
+            ++failing;
         },
         localFailures);
   }
@@ -461,7 +523,14 @@ std::vector<LinkSystem::Failure> LinkSystem::findFailures(const Vector& d) const
   // copied to the host.
   int totalFailures = 0;
   Teuchos::reduceAll(*comm_, Teuchos::REDUCE_SUM, 1, &localFailures, &totalFailures);
-  if (totalFailures == 0) return {};
+  if (totalFailures == 0)
+    return {};
+  return collectFailures();
+}
+
+std::vector<LinkSystem::Failure> LinkSystem::collectFailures() const {
+  const auto index = failureIndex_;
+  const auto energy = failureEnergy_;
   const auto indexHost = Kokkos::create_mirror_view_and_copy(Kokkos::HostSpace(), index);
   const auto energyHost = Kokkos::create_mirror_view_and_copy(Kokkos::HostSpace(), energy);
   std::vector<double> local; // (link, index, energy) triples of this rank's failures

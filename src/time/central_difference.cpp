@@ -98,8 +98,12 @@ public:
       increment.update(dt, halfVelocity, 0.0);
       s.d.update(1.0, increment, 1.0);
 
-      // Forces at t_{n+1}, then the next half-step velocity.
-      s.energy.stored = c.system.internalForce(s.d, internal);
+      // Forces at t_{n+1} (and the fracture criterion in the same pass), then the next half-step
+      // velocity.
+      int failing = 0;
+      s.energy.stored = c.fracture.enabled()
+                            ? c.system.internalForceCheckingFracture(s.d, internal, failing)
+                            : c.system.internalForce(s.d, internal);
       s.externalForce(next, nextExternal);
       s.dampingForce(halfVelocity, damping);
       previousHalf.update(1.0, halfVelocity, 0.0);
@@ -107,7 +111,7 @@ public:
       // Links that violate the criterion break at the end of the step (all of them). What they
       // take with them is the drop of the leapfrog's energy 1/2 v_{n+1/2}' M v_{n+3/2} + W that
       // removing them causes, which books the break exactly in the scheme's own energy.
-      if (c.fracture.breakLinks(s.d, next, 0, false) > 0) {
+      if (failing > 0 && c.fracture.breakFound(next, 0, false) > 0) {
         auto leapfrogEnergy = [&]() {
           halfVelocity.update(1.0, previousHalf, dt, accelerationNext, 0.0);
           momentum.elementWiseMultiply(1.0, s.mass, previousHalf, 0.0);

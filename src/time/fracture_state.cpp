@@ -24,7 +24,17 @@ FractureState::FractureState(const Model& model, LinkSystem& system)
 int FractureState::breakLinks(const Vector& d, double t, int cap, bool bookEnergy) {
   if (!enabled_)
     return 0;
-  const auto failures = system_.findFailures(d);
+  return apply(system_.findFailures(d), t, cap, bookEnergy);
+}
+
+int FractureState::breakFound(double t, int cap, bool bookEnergy) {
+  if (!enabled_)
+    return 0;
+  return apply(system_.collectFailures(), t, cap, bookEnergy);
+}
+
+int FractureState::apply(const std::vector<LinkSystem::Failure>& failures, double t, int cap,
+                         bool bookEnergy) {
   const int count = cap > 0 ? std::min<int>(cap, static_cast<int>(failures.size()))
                             : static_cast<int>(failures.size());
   for (int i = 0; i < count; ++i) {

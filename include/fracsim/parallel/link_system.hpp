@@ -71,6 +71,15 @@ public:
   /// every rank (collective).
   std::vector<Failure> findFailures(const Vector& d) const;
 
+  /// internalForce() and, in the same pass over the links, the fracture criterion: returns the
+  /// stored energy and sets `failures` to the number of intact links with P_ij >= 1 over all
+  /// ranks, which collectFailures() then lists (collective).
+  double internalForceCheckingFracture(const Vector& d, Vector& force, int& failures) const;
+
+  /// The failures of the last findFailures() or internalForceCheckingFracture(), most critical
+  /// first, the same list on every rank (collective).
+  std::vector<Failure> collectFailures() const;
+
   /// Internal force on the owned dofs for the owned displacement `d`; returns the stored energy
   /// of all intact links (collective).
   double internalForce(const Vector& d, Vector& force) const;

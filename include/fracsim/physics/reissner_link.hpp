@@ -100,10 +100,14 @@ KOKKOS_INLINE_FUNCTION void linkGradients(const LinkSection& link, const double 
 
 } // namespace detail
 
-/// Internal force f = dW/dd of a link (translations in N, moments in N m); returns W [J].
-KOKKOS_INLINE_FUNCTION double linkForce(const LinkSection& link, const double d[6], double f[6]) {
+/// Internal force f = dW/dd of a link (translations in N, moments in N m); returns W [J] and,
+/// when `strains` is not null, the strains on the way (so that a fracture check costs nothing).
+KOKKOS_INLINE_FUNCTION double linkForce(const LinkSection& link, const double d[6], double f[6],
+                                        LinkStrains* strains = nullptr) {
   detail::LinkGradients g;
   detail::linkGradients(link, d, g);
+  if (strains)
+    *strains = g.strains;
   const double l = link.length;
   const double normal = link.axialStiffness * g.strains.axial;
   const double shear = link.shearStiffness * g.strains.shear;

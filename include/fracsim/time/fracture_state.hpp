@@ -24,6 +24,9 @@ public:
   /// as fracture dissipation. Returns how many broke (the same on every rank; collective).
   int breakLinks(const Vector& d, double t, int cap, bool bookEnergy = true);
 
+  /// The same for the failures LinkSystem::internalForceCheckingFracture found (collective).
+  int breakFound(double t, int cap, bool bookEnergy);
+
   /// Books fracture dissipation measured by the caller: implicit schemes re-solve a step
   /// without the broken links, so what the links take with them is their energy at the start
   /// of the step, W_n(with them) - W_n(without them).
@@ -39,6 +42,9 @@ public:
   int maxBreaksPerSolve() const { return maxBreaksPerSolve_; }
 
 private:
+  /// Breaks the first `cap` of `failures` (all when cap <= 0) at time t.
+  int apply(const std::vector<LinkSystem::Failure>& failures, double t, int cap, bool bookEnergy);
+
   LinkSystem& system_;
   bool enabled_ = false;
   int maxBreaksPerSolve_ = 1;
