@@ -66,6 +66,7 @@ LinkSystem::LinkSystem(const Lattice& lattice, const Material& material,
   importer_ = Teuchos::rcp(new Import(ownedMap_, overlapMap_));
   overlapDisplacement_ = Teuchos::rcp(new Vector(overlapMap_));
   overlapPrevious_ = Teuchos::rcp(new Vector(overlapMap_));
+  scratchForce_ = Teuchos::rcp(new Vector(ownedMap_));
 
   // Link data for the kernels.
   const int numLocalLinks = static_cast<int>(localLinks_.size());
@@ -487,43 +488,11 @@ void LinkSystem::stressAveragedForce(const Vector& dOld, const Vector& dNew, dou
 }
 
 std::vector<LinkSystem::Failure> LinkSystem::findFailures(const Vector& d) const {
-  gather(d);
-  const auto nodes = linkNodes_;
-  const auto sections = linkSection_;
-  const auto intact = linkIntact_;
-  const auto counts = linkCountsEnergy_;
-  const auto thresholds = linkThreshold_;
-  if (failureIndex_.extent(0) != nodes.extent(0)) {
-    failureIndex_ = Kokkos::View<double*, DeviceType>("fracture index", nodes.extent(0));
-    failureEnergy_ = Kokkos::View<double*, DeviceType>("fracture energy", nodes.extent(0));
-  }
-  const auto index = failureIndex_;
-  const auto energy = failureEnergy_;
-  int localFailures = 0;
-  {
-    const auto x = overlapDisplacement_->getLocalViewDevice(Tpetra::Access::ReadOnly);
-    Kokkos::parallel_reduce(
-        "fracture criterion", Kokkos::RangePolicy<ExecutionSpace>(0, nodes.extent(0)),
-        KOKKOS_LAMBDA(const int k, int& failing) {
-          index(k) = 0.0;
-          if (!intact(k) || !counts(k))
-            return;
-          double dofs[6];
-          LinkSection section;
-          gatherLink(k, nodes, sections, x, dofs, section);
-          const LinkStrains strains = linkStrains(section, dofs);
-          index(k) = fractureIndex(strains, dofs[2], dofs[5], thresholds(k, 0), thresholds(k, 1));
-          energy(k) = linkEnergy(section, strains);
-          if (index(k) >= 1.0)
-            ++failing;
-        },
-        localFailures);
-  }
-  // Most steps break nothing: then one reduction is all the communication, and nothing is
-  // copied to the host.
-  int totalFailures = 0;
-  Teuchos::reduceAll(*comm_, Teuchos::REDUCE_SUM, 1, &localFailures, &totalFailures);
-  if (totalFailures == 0)
+  // The criterion lives in one kernel, the force pass; the implicit schemes that call this once
+  // per converged step do not mind the forces it also computes.
+  int failures = 0;
+  internalForceCheckingFracture(d, *scratchForce_, failures);
+  if (failures == 0)
     return {};
   return collectFailures();
 }

@@ -268,6 +268,15 @@ NonlinearSolver::NonlinearSolver(const LinkSystem& system, const Teuchos::Parame
   s.noxParameters.setParametersNotAlreadySet(defaults);
 }
 
+NonlinearSolver::NonlinearSolver(const LinkSystem& system,
+                                 const Teuchos::ParameterList& timeIntegrator,
+                                 const std::vector<char>& constrained)
+    : NonlinearSolver(system, timeIntegrator.sublist("Nonlinear Solver"),
+                      timeIntegrator.sublist("Linear Solver"), readNewtonSettings(timeIntegrator),
+                      "fracsim/Time Integrator") {
+  setConstrainedDofs(constrained);
+}
+
 NonlinearSolver::~NonlinearSolver() = default;
 
 void NonlinearSolver::setConstrainedDofs(const std::vector<char>& constrained) {

@@ -112,10 +112,7 @@ public:
     const bool root = c.system.comm()->getRank() == 0;
     const int steps = DynamicState::stepsFor(model.time.finalTime, model.time.timeStep);
     const double dt = model.time.finalTime / steps;
-    NonlinearSolver solver(c.system, parameters.sublist("Nonlinear Solver"),
-                           parameters.sublist("Linear Solver"), readNewtonSettings(parameters),
-                           "fracsim/Time Integrator");
-    solver.setConstrainedDofs(s.constrained);
+    NonlinearSolver solver(c.system, parameters, s.constrained);
     const auto& map = c.system.ownedMap();
     Vector internal(map), loadMid(map), prescribed(map), x(map), dv(map), increment(map),
         damping(map), vMid(map), falg(map);

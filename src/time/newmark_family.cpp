@@ -88,10 +88,7 @@ void runNewmarkFamily(IntegratorContext& c, const NewmarkCoefficients& k,
   const bool root = c.system.comm()->getRank() == 0;
   const int steps = DynamicState::stepsFor(model.time.finalTime, model.time.timeStep);
   const double dt = model.time.finalTime / steps;
-  NonlinearSolver solver(c.system, parameters.sublist("Nonlinear Solver"),
-                         parameters.sublist("Linear Solver"), readNewtonSettings(parameters),
-                         "fracsim/Time Integrator");
-  solver.setConstrainedDofs(s.constrained);
+  NonlinearSolver solver(c.system, parameters, s.constrained);
   const auto& map = c.system.ownedMap();
   Vector internal(map), damping(map), load(map), nextLoad(map), prescribed(map), x(map), a1(map),
       v1(map), nextInternal(map), nextDamping(map), increment(map), mean(map);

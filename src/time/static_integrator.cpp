@@ -46,10 +46,7 @@ public:
 
     const auto constrained = constrainedDofs(model.conditions, numNodes);
     c.system.setConstrainedDofs(constrained, c.system.typicalStiffness());
-    NonlinearSolver solver(c.system, parameters.sublist("Nonlinear Solver"),
-                           parameters.sublist("Linear Solver"), readNewtonSettings(parameters),
-                           "fracsim/Time Integrator");
-    solver.setConstrainedDofs(constrained);
+    NonlinearSolver solver(c.system, parameters, constrained);
     StaticProblem problem(c.system);
     Vector x(c.system.ownedMap()), prescribed(c.system.ownedMap()), internal(c.system.ownedMap()),
         previousX(c.system.ownedMap()), previousInternal(c.system.ownedMap());

@@ -120,6 +120,7 @@ private:
   Teuchos::RCP<const Import> importer_;
   Teuchos::RCP<const CrsGraph> graph_;
   Teuchos::RCP<Vector> overlapDisplacement_, overlapPrevious_;
+  Teuchos::RCP<Vector> scratchForce_; ///< findFailures' unused forces
   std::vector<int> ownedNodes_, localNodes_, localLinks_, ownedLinks_;
   int numOwnedNodes_ = 0;
   double typicalStiffness_ = 0.0;

@@ -59,6 +59,10 @@ public:
   NonlinearSolver(const LinkSystem& system, const Teuchos::ParameterList& nonlinear,
                   const Teuchos::ParameterList& linear, const NewtonSettings& settings,
                   const std::string& path);
+  /// The solver of a scheme's steps, configured from its validated Time Integrator list (Newton
+  /// settings, Nonlinear Solver, Linear Solver), with the constrained dofs already set.
+  NonlinearSolver(const LinkSystem& system, const Teuchos::ParameterList& timeIntegrator,
+                  const std::vector<char>& constrained);
   ~NonlinearSolver();
 
   /// Dofs with prescribed values (one flag per global dof); their residual is
