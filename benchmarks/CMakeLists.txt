@@ -11,3 +11,6 @@ target_link_libraries(assembly_benchmark PRIVATE fracsim_core benchmark::benchma
 
 add_executable(time_step_benchmark time_step_benchmark.cpp)
 target_link_libraries(time_step_benchmark PRIVATE fracsim_core benchmark::benchmark fracsim_warnings)
+
+add_executable(contact_benchmark contact_benchmark.cpp)
+target_link_libraries(contact_benchmark PRIVATE fracsim_core benchmark::benchmark fracsim_warnings)

@@ -4,7 +4,9 @@
 // is started with. Each measurement runs the deck for N and for 2N steps and takes the
 // difference, so that set-up and the final output do not count:
 //   CentralDifference: link-steps per second for the whole explicit step (import of the ghosts,
-//     link forces, update, energy bookkeeping), per run over all ranks;
+//     link forces, update, energy bookkeeping), per run over all ranks; third argument 1 with
+//     contact on (every cell may touch once links can break: the surface cells' import, the
+//     Verlet candidates and their separation tests), 0 off;
 //   EnergyDecaying: seconds per implicit step and Newton iterations per step (KLU2 on 1 rank,
 //     GMRES + block Jacobi on 2).
 
@@ -32,7 +34,7 @@ int rank() {
   return r;
 }
 
-std::string deck(int cells, const std::string& scheme, double dt, int steps) {
+std::string deck(int cells, const std::string& scheme, double dt, int steps, bool contact) {
   const double size = 0.002, height = size * std::sqrt(cells / 2.0), width = 2.0 * height;
   std::ostringstream text;
   text.precision(17);
@@ -41,6 +43,8 @@ std::string deck(int cells, const std::string& scheme, double dt, int steps) {
     <ParameterList name="Voronoi"><Parameter name="Domain" type="Array(double)" value="{0, 0, )xml"
        << width << ", " << height << R"xml(}"/>
       <Parameter name="Cell Size" type="double" value="0.002"/></ParameterList></ParameterList>
+  <ParameterList name="Contact"><Parameter name="Enabled" type="bool" value=")xml"
+       << (contact ? "true" : "false") << R"xml("/></ParameterList>
   <ParameterList name="Boundary Conditions"><ParameterList name="bottom">
     <Parameter name="Region" type="Array(double)" value="{0, 0, )xml"
        << width << R"xml(, 0.003}"/>
@@ -66,12 +70,12 @@ std::string deck(int cells, const std::string& scheme, double dt, int steps) {
 
 /// Wall time of a whole run of `steps` steps [s]; `iterations` gets the Newton iterations the
 /// run reported (implicit schemes).
-double timeRun(int cells, const std::string& scheme, double dt, int steps,
+double timeRun(int cells, const std::string& scheme, double dt, int steps, bool contact,
                long* iterations = nullptr) {
   const fs::path dir = fs::temp_directory_path() / ("fracsim_time_step_benchmark");
   if (rank() == 0) {
     fs::create_directories(dir);
-    std::ofstream(dir / "deck.xml") << deck(cells, scheme, dt, steps);
+    std::ofstream(dir / "deck.xml") << deck(cells, scheme, dt, steps, contact);
   }
   MPI_Barrier(MPI_COMM_WORLD);
   const auto cwd = fs::current_path();
@@ -94,10 +98,11 @@ double timeRun(int cells, const std::string& scheme, double dt, int steps,
 
 void CentralDifference(benchmark::State& state) {
   const int cells = static_cast<int>(state.range(0)), steps = static_cast<int>(state.range(1));
+  const bool contact = state.range(2) != 0;
   const double links = 2.95 * cells; // Voronoi lattices have about 2.95 links per cell
   for (auto _ : state) {
-    const double once = timeRun(cells, "Central Difference", 1e-7, steps);
-    const double twice = timeRun(cells, "Central Difference", 1e-7, 2 * steps);
+    const double once = timeRun(cells, "Central Difference", 1e-7, steps, contact);
+    const double twice = timeRun(cells, "Central Difference", 1e-7, 2 * steps, contact);
     state.SetIterationTime((twice - once) / steps);
   }
   state.counters["link_steps_per_second"] =
@@ -109,20 +114,18 @@ void EnergyDecaying(benchmark::State& state) {
   const int cells = static_cast<int>(state.range(0)), steps = static_cast<int>(state.range(1));
   long iterations = 0;
   for (auto _ : state) {
-    const double once = timeRun(cells, "Energy Decaying", 1e-6, steps);
-    const double twice = timeRun(cells, "Energy Decaying", 1e-6, 2 * steps, &iterations);
+    const double once = timeRun(cells, "Energy Decaying", 1e-6, steps, true);
+    const double twice = timeRun(cells, "Energy Decaying", 1e-6, 2 * steps, true, &iterations);
     state.SetIterationTime((twice - once) / steps);
   }
   state.counters["newton_iterations_per_step"] = static_cast<double>(iterations) / (2 * steps);
 }
 
 BENCHMARK(CentralDifference)
-    ->Args({10000, 2000})
-    ->Iterations(1)
-    ->UseManualTime()
-    ->Unit(benchmark::kMillisecond);
-BENCHMARK(CentralDifference)
-    ->Args({100000, 200})
+    ->Args({10000, 2000, 0})
+    ->Args({10000, 2000, 1})
+    ->Args({100000, 200, 0})
+    ->Args({100000, 200, 1})
     ->Iterations(1)
     ->UseManualTime()
     ->Unit(benchmark::kMillisecond);

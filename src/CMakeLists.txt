@@ -20,11 +20,13 @@ add_library(fracsim_core SHARED
   loads/conditions.cpp
   loads/region.cpp
   loads/time_function.cpp
+  parallel/contact_system.cpp
   parallel/link_system.cpp
   parallel/partition.cpp
   physics/contact.cpp
   physics/fracture.cpp
   physics/material.cpp
+  physics/polygon_contact.cpp
   solvers/nonlinear_solver.cpp
   solvers/static_problem.cpp
   time/central_difference.cpp

@@ -36,10 +36,11 @@ int run(const fs::path& dir, const std::string& deck) {
   return status;
 }
 
-// The bar: a square lattice of 10 x 4 cells of 1 cm (thickness 0.1 m), left column held in u
-// (one corner also in v), right column pulled by a prescribed u ramp. Its 9 x 4 horizontal links
-// all carry the strain u_right / 0.09 (the vertical ones none): with deterministic thresholds
-// the bar breaks when that strain reaches eps_cr, at the load 4 EA eps_cr.
+// The bar: a square lattice of 10 x 4 cells of 1 cm (thickness 0.1 m), left column held in u,
+// right column pulled by a prescribed u ramp, the bottom cell of each also held in v (so that
+// each half stays held once the bar broke). Its 9 x 4 horizontal links all carry the strain
+// u_right / 0.09 (the vertical ones none): with deterministic thresholds the bar breaks when
+// that strain reaches eps_cr, at the load 4 EA eps_cr.
 constexpr double kEpsCr = 1.0e-4, kEA = 3.0e10 * 0.01 * 0.1,
                  kPull = 1.71e-5; // strain 1.9e-4 at t = T
 std::string barDeck(const std::string& integrator, double finalTime) {
@@ -59,6 +60,8 @@ std::string barDeck(const std::string& integrator, double finalTime) {
       <Parameter name="Dofs" type="string" value="u"/></ParameterList>
     <ParameterList name="corner"><Parameter name="Region" type="Array(double)" value="{0.0, 0.0, 0.006, 0.006}"/>
       <Parameter name="Dofs" type="string" value="u v"/></ParameterList>
+    <ParameterList name="right corner"><Parameter name="Region" type="Array(double)" value="{0.094, 0.0, 0.1, 0.006}"/>
+      <Parameter name="Dofs" type="string" value="v"/></ParameterList>
     <ParameterList name="right"><Parameter name="Region" type="Array(double)" value="{0.094, 0.0, 0.1, 0.04}"/>
       <Parameter name="Dofs" type="string" value="u"/>
       <Parameter name="Displacement" type="double" value=")xml"
@@ -168,7 +171,7 @@ TEST(TensionBar, CentralDifferenceBreaksWhenTheStrainReachesEpsCr) {
   const fs::path dir = scratch("dynamic_bar");
   ASSERT_EQ(run(dir, barDeck(R"xml(<Parameter name="Type" type="string" value="Central Difference"/>
     <Parameter name="Time Step" type="double" value="1.0e-6"/>
-    <ParameterList name="Central Difference"><Parameter name="Time Step Fraction" type="double" value="0.9"/></ParameterList>)xml",
+    <ParameterList name="Central Difference"><Parameter name="Time Step Fraction" type="double" value="0.4"/></ParameterList>)xml",
                              ramp)),
             0);
   const auto broken = brokenLinks(dir / "results" / "links.csv");
@@ -181,6 +184,9 @@ TEST(TensionBar, CentralDifferenceBreaksWhenTheStrainReachesEpsCr) {
   const double expected = 0.09 * kEpsCr * ramp / kPull;
   EXPECT_GT(first, 0.95 * expected);
   EXPECT_LT(first, 1.02 * expected);
+  // After the break the two halves spring back and their faces collide: the leapfrog's error
+  // of an impact grows like dt^3 (the balance error at the end was 7.3 %, 0.56 % and 0.04 % of
+  // the external work at 0.9, 0.45 and 0.2 of the critical step), hence a step of 0.4 of it.
   const auto energy = readCsv(dir / "results" / "energy.csv");
   const auto& last = energy.back();
   EXPECT_GT(last[6], 0.0);                      // fracture energy was booked

@@ -5,6 +5,7 @@
 
 #include <mpi.h>
 
+#include <cstdlib>
 #include <filesystem>
 #include <fstream>
 #include <sstream>
@@ -40,7 +41,7 @@ inline std::vector<std::vector<double>> readCsv(const std::filesystem::path& pat
     std::stringstream fields(line);
     std::string field;
     while (std::getline(fields, field, ','))
-      row.push_back(std::stod(field));
+      row.push_back(std::strtod(field.c_str(), nullptr)); // stod throws on denormals
     rows.push_back(row);
   }
   return rows;

@@ -98,6 +98,7 @@ int runDeck(const std::string& deckPath, MPI_Comm comm, std::ostream& log) {
   const auto teuchosComm = Teuchos::rcp(new Teuchos::MpiComm<int>(comm));
   const auto owner = coordinateBisection(model.lattice, teuchosComm->getSize());
   LinkSystem system(model.lattice, model.material, owner, teuchosComm);
+  system.enableContact(model.contact, model.fracture.enabled);
   const auto integrator = Registry<Integrator>::instance().create(model.time.type);
 
   OutputDirectory directory(model.output.directory, kDeckRoot + "/Output/Directory", comm);
@@ -177,8 +178,16 @@ int runCommandLine(int argc, char* argv[], std::ostream& out, std::ostream& err)
       err << "fracsim: the run failed: " << e.what() << "\n";
     return 4;
   } catch (const std::exception& e) {
-    if (root)
-      err << "fracsim: internal error: " << e.what() << "\n";
+    // An internal error may strike one rank only: it speaks for itself and takes the others
+    // down, which would otherwise wait for it in the next collective call.
+    int size = 1;
+    MPI_Comm_size(MPI_COMM_WORLD, &size);
+    err << "fracsim: internal error";
+    if (size > 1)
+      err << " on rank " << rankOf(MPI_COMM_WORLD);
+    err << ": " << e.what() << "\n" << std::flush;
+    if (size > 1)
+      MPI_Abort(MPI_COMM_WORLD, 3);
     return 3;
   }
 }

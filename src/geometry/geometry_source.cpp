@@ -13,10 +13,63 @@ Teuchos::ParameterList geometryValidParameters() {
                 "Where the lattice comes from; the sublist of the same name configures it");
   declareDouble(list, "Thickness", 0.1, "Out-of-plane thickness t of the plane model [m]",
                 positive());
+  declareDoubleArray(list, "Notches", {},
+                     "Boxes {xmin, ymin, xmax, ymax, ...} that cut the links whose midpoint "
+                     "lies inside: the cells stay, unlinked, so a notch or pre-crack of zero "
+                     "width that contact keeps closed [m]",
+                     anyNumber());
   for (const auto& name : registry.names())
     list.set(name, registry.create(name)->validParameters());
   return list;
 }
+
+namespace {
+
+/// Removes the links whose midpoint lies in one of the `notches` boxes.
+void cutNotches(Lattice& lattice, const std::vector<double>& notches, const std::string& path) {
+  if (notches.size() % 4 != 0)
+    throw InputError(path + ": needs 4 numbers per box (xmin, ymin, xmax, ymax), got " +
+                     std::to_string(notches.size()));
+  std::vector<Box> boxes;
+  for (std::size_t k = 0; k < notches.size(); k += 4) {
+    const Box box{notches[k], notches[k + 1], notches[k + 2], notches[k + 3]};
+    if (!(box.xmin < box.xmax && box.ymin < box.ymax))
+      throw InputError(path + ": box " + std::to_string(k / 4 + 1) +
+                       " needs xmin < xmax and ymin < ymax");
+    boxes.push_back(box);
+  }
+  if (boxes.empty())
+    return;
+  std::size_t kept = 0;
+  const bool thresholds = !lattice.criticalStrain.empty();
+  for (int k = 0; k < lattice.numLinks(); ++k) {
+    const Point2& a = lattice.nucleus[lattice.linkNode1[k]];
+    const Point2& b = lattice.nucleus[lattice.linkNode2[k]];
+    const Point2 middle{0.5 * (a.x + b.x), 0.5 * (a.y + b.y)};
+    bool cut = false;
+    for (const Box& box : boxes)
+      cut = cut || box.contains(middle);
+    if (cut)
+      continue;
+    lattice.linkNode1[kept] = lattice.linkNode1[k];
+    lattice.linkNode2[kept] = lattice.linkNode2[k];
+    lattice.facetLength[kept] = lattice.facetLength[k];
+    if (thresholds) {
+      lattice.criticalStrain[kept] = lattice.criticalStrain[k];
+      lattice.criticalRotation[kept] = lattice.criticalRotation[k];
+    }
+    ++kept;
+  }
+  lattice.linkNode1.resize(kept);
+  lattice.linkNode2.resize(kept);
+  lattice.facetLength.resize(kept);
+  if (thresholds) {
+    lattice.criticalStrain.resize(kept);
+    lattice.criticalRotation.resize(kept);
+  }
+}
+
+} // namespace
 
 Lattice buildLattice(const Teuchos::ParameterList& geometry, const std::string& path,
                      double density, const std::string& deckDirectory) {
@@ -25,6 +78,7 @@ Lattice buildLattice(const Teuchos::ParameterList& geometry, const std::string& 
   if (!source)
     throw InputError(path + "/Type: unknown geometry \"" + type + "\"");
   Lattice lattice = source->build(geometry.sublist(type), path + "/" + type, deckDirectory);
+  cutNotches(lattice, doubleArray(geometry, "Notches"), path + "/Notches");
   completeLattice(lattice, geometry.get<double>("Thickness"), density, source->givesMasses());
   return lattice;
 }

@@ -76,8 +76,10 @@ void writeRows(hid_t group, const std::string& name, const std::vector<T>& data,
   const hid_t transfer = H5Pcreate(H5P_DATASET_XFER);
   H5Pset_dxpl_mpio(transfer, H5FD_MPIO_COLLECTIVE);
   const T dummy{};
-  const herr_t status = H5Dwrite(dataset, hdf5Type<T>(), memorySpace, fileSpace, transfer,
-                                 data.empty() ? &dummy : data.data());
+  // An empty dataset (a lattice without links) has no storage to write to.
+  const herr_t status = block.total == 0 ? 0
+                                         : H5Dwrite(dataset, hdf5Type<T>(), memorySpace, fileSpace,
+                                                    transfer, data.empty() ? &dummy : data.data());
   H5Pclose(transfer);
   H5Sclose(memorySpace);
   H5Dclose(dataset);

@@ -1,5 +1,7 @@
 #include "fracsim/parallel/link_system.hpp"
 
+#include "fracsim/parallel/contact_system.hpp"
+
 #include "fracsim/physics/energy_consistent_link.hpp"
 #include "fracsim/physics/fracture.hpp"
 #include "fracsim/physics/reissner_link.hpp"
@@ -10,6 +12,7 @@
 #include <Teuchos_OrdinalTraits.hpp>
 
 #include <algorithm>
+#include <array>
 #include <numeric>
 
 namespace fracsim {
@@ -31,7 +34,7 @@ Teuchos::RCP<const Map> dofMap(const std::vector<int>& nodes,
 
 LinkSystem::LinkSystem(const Lattice& lattice, const Material& material,
                        const std::vector<int>& owner, const Teuchos::RCP<const Comm>& comm)
-    : comm_(comm) {
+    : lattice_(lattice), owner_(owner), comm_(comm) {
   const int rank = comm->getRank();
   const int numNodes = lattice.numNodes();
   for (int n = 0; n < numNodes; ++n)
@@ -39,7 +42,8 @@ LinkSystem::LinkSystem(const Lattice& lattice, const Material& material,
       ownedNodes_.push_back(n);
   numOwnedNodes_ = static_cast<int>(ownedNodes_.size());
 
-  std::vector<int> localIndex(static_cast<std::size_t>(numNodes), -1);
+  localIndex_.assign(static_cast<std::size_t>(numNodes), -1);
+  auto& localIndex = localIndex_;
   for (int i = 0; i < numOwnedNodes_; ++i)
     localIndex[ownedNodes_[i]] = i;
   std::vector<int> ghosts;
@@ -108,12 +112,63 @@ LinkSystem::LinkSystem(const Lattice& lattice, const Material& material,
   typicalStiffness_ =
       lattice.numLinks() > 0 ? stiffness / lattice.numLinks() : E * lattice.thickness;
 
-  // Jacobian graph: each owned dof row couples to the dofs of its node and of its linked nodes.
+  buildGraph();
+}
+
+LinkSystem::~LinkSystem() = default;
+
+void LinkSystem::enableContact(const ContactParameters& parameters, bool linksCanBreak) {
+  auto contact = std::make_unique<ContactSystem>(lattice_, parameters, owner_, ownedMap_,
+                                                 linksCanBreak, typicalStiffness_);
+  if (!contact->active()) {
+    contact_.reset();
+    return;
+  }
+  contact_ = std::move(contact);
+}
+
+void LinkSystem::commitContact() {
+  if (contact_)
+    contact_->commit();
+}
+
+double LinkSystem::contactEnergy() const {
+  return contact_ ? contact_->energy() : 0.0;
+}
+
+double LinkSystem::contactPotential() const {
+  return contact_ ? contact_->potential() : 0.0;
+}
+
+void LinkSystem::contactForce(const Vector& d, Vector& force) const {
+  force.putScalar(0.0);
+  if (contact_)
+    contact_->addForce(d, force);
+}
+
+void LinkSystem::addContact(const Vector& d, Vector& force, CrsMatrix* tangent) const {
+  if (!contact_)
+    return;
+  contact_->addForce(d, force);
+  if (tangent)
+    contact_->addTangent(*tangent);
+}
+
+void LinkSystem::buildGraph() {
+  // Each owned dof row couples to the dofs of its node, of its linked nodes and of the nodes it
+  // touched by contact.
   std::vector<std::vector<int>> neighbours(static_cast<std::size_t>(numOwnedNodes_));
   for (int i = 0; i < numOwnedNodes_; ++i)
     neighbours[i].push_back(i);
-  for (int i = 0; i < numLocalLinks; ++i) {
-    const int a = nodesHost(i, 0), b = nodesHost(i, 1);
+  const auto nodesHost = Kokkos::create_mirror_view_and_copy(Kokkos::HostSpace(), linkNodes_);
+  const int numLocalLinks = static_cast<int>(nodesHost.extent(0));
+  std::vector<std::array<int, 2>> pairs;
+  for (int i = 0; i < numLocalLinks; ++i)
+    pairs.push_back({nodesHost(i, 0), nodesHost(i, 1)});
+  for (const auto& coupling : contactCouplings_)
+    pairs.push_back({localIndex_[coupling[0]], localIndex_[coupling[1]]});
+  for (const auto& pair : pairs) {
+    const int a = pair[0], b = pair[1];
     if (a < numOwnedNodes_)
       neighbours[a].push_back(b);
     if (b < numOwnedNodes_)
@@ -149,6 +204,35 @@ LinkSystem::LinkSystem(const Lattice& lattice, const Material& material,
   graph_ = graph;
 }
 
+bool LinkSystem::addContactCouplings() {
+  if (!contact_)
+    return false;
+  const auto pairs = contact_->uncoupledPairs();
+  int local = static_cast<int>(pairs.size()), global = 0;
+  Teuchos::reduceAll(*comm_, Teuchos::REDUCE_MAX, 1, &local, &global);
+  if (global == 0)
+    return false;
+  for (const auto& pair : pairs) {
+    contactCouplings_.push_back(pair);
+    contact_->markCoupled(pair[0], pair[1]);
+    for (int node : pair)
+      if (localIndex_[node] < 0) {
+        localIndex_[node] = static_cast<int>(localNodes_.size());
+        localNodes_.push_back(node); // appended: the links' local indices stay valid
+      }
+  }
+  overlapMap_ = dofMap(localNodes_, comm_);
+  importer_ = Teuchos::rcp(new Import(ownedMap_, overlapMap_));
+  overlapDisplacement_ = Teuchos::rcp(new Vector(overlapMap_));
+  overlapPrevious_ = Teuchos::rcp(new Vector(overlapMap_));
+  dofConstrained_ = Kokkos::View<int*, DeviceType>("dof constrained", 3 * localNodes_.size());
+  if (!constrainedFlags_.empty())
+    setConstrainedDofs(constrainedFlags_, constrainedDiagonal_);
+  buildGraph();
+  tangentOffsetsValid_ = false;
+  return true;
+}
+
 std::vector<double> hostCopy(const Vector& vector) {
   const auto view = vector.getLocalViewHost(Tpetra::Access::ReadOnly);
   return std::vector<double>(view.data(), view.data() + view.extent(0));
@@ -168,6 +252,7 @@ Teuchos::RCP<CrsMatrix> LinkSystem::createMatrix() const {
 }
 
 void LinkSystem::setConstrainedDofs(const std::vector<char>& constrained, double diagonal) {
+  constrainedFlags_ = constrained;
   constrainedDiagonal_ = diagonal;
   tangentOffsetsValid_ = false;
   auto host = Kokkos::create_mirror_view(dofConstrained_);
@@ -180,6 +265,8 @@ void LinkSystem::setConstrainedDofs(const std::vector<char>& constrained, double
         ownedRows.push_back(static_cast<int>(3 * i + d));
     }
   Kokkos::deep_copy(dofConstrained_, host);
+  if (contact_)
+    contact_->setConstrainedDofs(constrained);
   ownedConstrainedDofs_ =
       Kokkos::View<int*, DeviceType>("owned constrained dofs", ownedRows.size());
   auto rowsHost = Kokkos::create_mirror_view(ownedConstrainedDofs_);
@@ -193,6 +280,8 @@ void LinkSystem::setBrokenLinks(const std::vector<char>& broken) {
   for (std::size_t i = 0; i < localLinks_.size(); ++i)
     host(i) = broken[localLinks_[i]] ? 0 : 1;
   Kokkos::deep_copy(linkIntact_, host);
+  if (contact_)
+    contact_->setBrokenLinks(broken);
 }
 
 void LinkSystem::setThresholds(const std::vector<double>& criticalStrain,
@@ -259,6 +348,7 @@ double LinkSystem::internalForce(const Vector& d, Vector& force) const {
         },
         energy);
   }
+  addContact(d, force, nullptr);
   double total = 0.0;
   Teuchos::reduceAll(*comm_, Teuchos::REDUCE_SUM, 1, &energy, &total);
   return total;
@@ -266,6 +356,12 @@ double LinkSystem::internalForce(const Vector& d, Vector& force) const {
 
 double LinkSystem::internalForceCheckingFracture(const Vector& d, Vector& force,
                                                  int& failures) const {
+  const double energy = linkForceCheckingFracture(d, force, failures);
+  addContact(d, force, nullptr);
+  return energy;
+}
+
+double LinkSystem::linkForceCheckingFracture(const Vector& d, Vector& force, int& failures) const {
   gather(d);
   force.putScalar(0.0);
   const auto nodes = linkNodes_;
@@ -416,6 +512,7 @@ double LinkSystem::internalForceAndTangent(const Vector& d, Vector& force,
         KOKKOS_LAMBDA(const int r) { Kokkos::atomic_add(&values(diagonalOffsets(r)), diagonal); });
   }
   tangent.fillComplete();
+  addContact(d, force, &tangent);
   double total = 0.0;
   Teuchos::reduceAll(*comm_, Teuchos::REDUCE_SUM, 1, &energy, &total);
   return total;
@@ -485,13 +582,16 @@ void LinkSystem::stressAveragedForce(const Vector& dOld, const Vector& dNew, dou
   }
   if (tangent)
     tangent->fillComplete();
+  // Contact enters the energy-decaying step at the end point: for a convex penalty that
+  // dissipates, never creates energy (the schemes book it as numerical dissipation).
+  addContact(dNew, force, tangent);
 }
 
 std::vector<LinkSystem::Failure> LinkSystem::findFailures(const Vector& d) const {
   // The criterion lives in one kernel, the force pass; the implicit schemes that call this once
   // per converged step do not mind the forces it also computes.
   int failures = 0;
-  internalForceCheckingFracture(d, *scratchForce_, failures);
+  linkForceCheckingFracture(d, *scratchForce_, failures);
   if (failures == 0)
     return {};
   return collectFailures();
@@ -541,7 +641,22 @@ void LinkSystem::addToTangent(CrsMatrix& tangent, const Vector& diagonal, double
           if (offsets(row) >= 0)
             values(offsets(row)) += add(row, 0);
         });
-    if (matrix != nullptr && factor != 0.0) {
+    if (matrix != nullptr && factor != 0.0 &&
+        matrix->getCrsGraph().get() != tangent.getCrsGraph().get()) {
+      // A matrix built before contact grew the graph: add it row by row.
+      const auto& rows = *ownedMap_;
+      Teuchos::Array<GlobalOrdinal> columns(matrix->getNodeMaxNumRowEntries());
+      Teuchos::Array<double> rowValues(columns.size());
+      for (LocalOrdinal row = 0; row < static_cast<LocalOrdinal>(rows.getNodeNumElements());
+           ++row) {
+        std::size_t count = 0;
+        const GlobalOrdinal global = rows.getGlobalElement(row);
+        matrix->getGlobalRowCopy(global, columns(), rowValues(), count);
+        for (std::size_t e = 0; e < count; ++e)
+          rowValues[e] *= factor;
+        tangent.sumIntoGlobalValues(global, columns(0, count), rowValues(0, count));
+      }
+    } else if (matrix != nullptr && factor != 0.0) {
       const auto source = matrix->getLocalMatrixDevice().values;
       Kokkos::parallel_for(
           "add matrix", Kokkos::RangePolicy<ExecutionSpace>(0, values.extent(0)),

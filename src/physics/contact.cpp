@@ -7,10 +7,12 @@ namespace fracsim {
 Teuchos::ParameterList contactValidParameters() {
   Teuchos::ParameterList list("Contact");
   list.set("Enabled", true, "Whether unlinked cells that overlap repel each other");
-  declareDouble(list, "Penalty Stiffness", 1.0e13,
-                "Normal penalty k_p: force = k_p * overlap area * thickness [N/m^3]; of the "
-                "order of E / cell size",
-                positive());
+  declareDouble(list, "Penalty Stiffness", 0.0,
+                "Normal penalty k_p [N/m^3]: potential k_p t A^2 / (2 l) for an overlap area A "
+                "of two cells of mean size l, so that faces pressed by a depth d carry the "
+                "pressure k_p d; 0 picks mean(EA / l_link) / (t l): a closed crack is then as "
+                "stiff as the links it replaced, and the explicit critical step stays the links'",
+                nonNegative());
   declareDouble(list, "Friction Coefficient", 0.0, "Coulomb friction coefficient mu [-]",
                 nonNegative());
   return list;

@@ -5,6 +5,7 @@
 
 #include "fracsim/input_error.hpp"
 #include "fracsim/io/parameters.hpp"
+#include "fracsim/time/integrator.hpp"
 
 #include <NOX_Observer.hpp>
 #include <NOX_Solver_Factory.H>
@@ -23,6 +24,9 @@
 #include <Thyra_StateFuncModelEvaluatorBase.hpp>
 #include <Thyra_TpetraLinearOp.hpp>
 #include <Thyra_TpetraThyraWrappers.hpp>
+#include <mpi.h>
+
+#include <iostream>
 
 namespace fracsim {
 
@@ -212,7 +216,7 @@ Teuchos::ParameterList defaultLinearSolver(int ranks) {
 } // namespace
 
 struct NonlinearSolver::Impl {
-  const LinkSystem& system;
+  LinkSystem& system;
   Teuchos::ParameterList noxParameters;
   Teuchos::ParameterList statusTests;
   bool userStatusTests = false;
@@ -220,10 +224,10 @@ struct NonlinearSolver::Impl {
   NewtonSettings settings;
   Teuchos::RCP<LatticeModelEvaluator> model;
 
-  explicit Impl(const LinkSystem& s) : system(s) {}
+  explicit Impl(LinkSystem& s) : system(s) {}
 };
 
-NonlinearSolver::NonlinearSolver(const LinkSystem& system, const Teuchos::ParameterList& nonlinear,
+NonlinearSolver::NonlinearSolver(LinkSystem& system, const Teuchos::ParameterList& nonlinear,
                                  const Teuchos::ParameterList& linear,
                                  const NewtonSettings& settings, const std::string& path)
     : impl_(std::make_unique<Impl>(system)) {
@@ -268,8 +272,7 @@ NonlinearSolver::NonlinearSolver(const LinkSystem& system, const Teuchos::Parame
   s.noxParameters.setParametersNotAlreadySet(defaults);
 }
 
-NonlinearSolver::NonlinearSolver(const LinkSystem& system,
-                                 const Teuchos::ParameterList& timeIntegrator,
+NonlinearSolver::NonlinearSolver(LinkSystem& system, const Teuchos::ParameterList& timeIntegrator,
                                  const std::vector<char>& constrained)
     : NonlinearSolver(system, timeIntegrator.sublist("Nonlinear Solver"),
                       timeIntegrator.sublist("Linear Solver"), readNewtonSettings(timeIntegrator),
@@ -290,6 +293,20 @@ void NonlinearSolver::setConstrainedDofs(const std::vector<char>& constrained) {
 }
 
 SolveReport NonlinearSolver::solve(NonlinearProblem& problem, Vector& x, const Vector& prescribed) {
+  Vector guess(x, Teuchos::Copy);
+  SolveReport report = solveOnce(problem, x, prescribed);
+  // Each growth adds the pairs that touched; a few rounds cover a contact front.
+  for (int round = 0; round < 5 && impl_->system.addContactCouplings(); ++round) {
+    if (report.converged)
+      break;
+    x.update(1.0, guess, 0.0);
+    report = solveOnce(problem, x, prescribed);
+  }
+  return report;
+}
+
+SolveReport NonlinearSolver::solveOnce(NonlinearProblem& problem, Vector& x,
+                                       const Vector& prescribed) {
   Impl& s = *impl_;
   const auto thyraX = Thyra::createVector(Teuchos::rcpFromRef(x));
   s.model->bind(&problem, &prescribed, thyraX);
@@ -318,7 +335,23 @@ SolveReport NonlinearSolver::solve(NonlinearProblem& problem, Vector& x, const V
   parameters->sublist("Solver Options")
       .set<Teuchos::RCP<NOX::Observer>>("Observer", Teuchos::rcp(new ConvergenceHistory(report)));
   auto solver = NOX::Solver::buildSolver(group, tests, parameters);
-  const NOX::StatusTest::StatusType status = solver->solve();
+  NOX::StatusTest::StatusType status = NOX::StatusTest::Unconverged;
+  try {
+    status = solver->solve();
+  } catch (const std::exception& e) {
+    // A linear solver that fails on one rank (a singular block: a piece of the lattice that
+    // broke free) leaves the others inside a collective call: take them down with the reason.
+    const auto& comm = *impl_->system.comm();
+    if (comm.getSize() > 1) {
+      std::cerr << "fracsim: rank " << comm.getRank() << ": the Newton solve failed: " << e.what()
+                << "\n"
+                << std::flush;
+      MPI_Abort(MPI_COMM_WORLD, 4);
+    }
+    throw SolutionError(std::string("the Newton solve failed (a part of the lattice free to "
+                                    "move as a rigid body?): ") +
+                        e.what());
+  }
 
   const auto& solution = dynamic_cast<const NOX::Thyra::Vector&>(solver->getSolutionGroup().getX());
   const auto result = Extraction::getConstTpetraVector(solution.getThyraRCPVector());

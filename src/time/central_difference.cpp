@@ -72,6 +72,7 @@ public:
     const int interval = c.model.output.interval;
 
     s.energy.stored = c.system.internalForce(s.d, internal);
+    c.system.commitContact();
     s.externalForce(0.0, external);
     s.dampingForce(s.v, damping);
     // a_0 = M^-1 (F_ext - F_int - C v) at the free dofs.
@@ -109,13 +110,14 @@ public:
       previousHalf.update(1.0, halfVelocity, 0.0);
       acceleration(nextExternal, internal, damping, accelerationNext);
       // Links that violate the criterion break at the end of the step (all of them). What they
-      // take with them is the drop of the leapfrog's energy 1/2 v_{n+1/2}' M v_{n+3/2} + W that
-      // removing them causes, which books the break exactly in the scheme's own energy.
+      // take with them is the drop of the leapfrog's energy 1/2 v_{n+1/2}' M v_{n+3/2} + W + W_c
+      // that removing them causes, which books the break exactly in the scheme's own energy:
+      // cells a compressed link pressed into each other now store contact energy W_c instead.
       if (failing > 0 && c.fracture.breakFound(next, 0, false) > 0) {
         auto leapfrogEnergy = [&]() {
           halfVelocity.update(1.0, previousHalf, dt, accelerationNext, 0.0);
           momentum.elementWiseMultiply(1.0, s.mass, previousHalf, 0.0);
-          return 0.5 * momentum.dot(halfVelocity) + s.energy.stored;
+          return 0.5 * momentum.dot(halfVelocity) + s.energy.stored + c.system.contactPotential();
         };
         const double before = leapfrogEnergy();
         s.energy.stored = c.system.internalForce(s.d, internal);
@@ -123,6 +125,7 @@ public:
         c.fracture.addEnergy(before - leapfrogEnergy());
       }
       halfVelocity.update(1.0, previousHalf, dt, accelerationNext, 0.0);
+      c.system.commitContact();
 
       // Energy terms over [t_n, t_{n+1}]: trapezoidal power of loads, damping at mid-step.
       meanExternal.update(0.5, external, 0.5, nextExternal, 0.0);

@@ -68,9 +68,11 @@ bool DynamicState::breakLinksAndRefresh(const Vector& x, double t, Vector& inter
   auto& fracture = context.fracture;
   if (fracture.breakLinks(x, t, fracture.maxBreaksPerSolve(), false) == 0)
     return false;
-  const double withLinks = energy.stored;
+  // The cells of broken links may touch: their contact energy at d replaces part of the links'.
+  const double withLinks = energy.stored + context.system.contactEnergy();
   energy.stored = context.system.internalForce(d, internal);
-  fracture.addEnergy(withLinks - energy.stored);
+  context.system.commitContact();
+  fracture.addEnergy(withLinks - energy.stored - context.system.contactEnergy());
   return true;
 }
 
@@ -102,6 +104,7 @@ void DynamicState::write(double t, const Vector& internalForce) const {
   state.linkBroken = &context.fracture.broken();
   state.energy = energy;
   state.energy.fracture = context.fracture.energy();
+  state.energy.contact = context.system.contactEnergy();
   context.output.write(state);
 }
 

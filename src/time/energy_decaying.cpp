@@ -117,6 +117,7 @@ public:
     Vector internal(map), loadMid(map), prescribed(map), x(map), dv(map), increment(map),
         damping(map), vMid(map), falg(map);
     s.energy.stored = c.system.internalForce(s.d, internal);
+    c.system.commitContact();
     s.write(0.0, internal);
     if (root)
       c.log << "fracsim: energy decaying (" << list.get<std::string>("Internal Force")
@@ -155,14 +156,20 @@ public:
       Vector momentum(map);
       momentum.elementWiseMultiply(1.0, s.mass, dv, 0.0);
       double numerical = alpha2 * momentum.dot(dv);
+      const double contactBefore = c.system.contactEnergy();
       if (stressAveraged) {
         numerical += c.system.stressAveragedDissipation(s.d, x, alpha1);
+        // Contact enters at the end point: its work minus its energy change.
+        c.system.contactForce(x, falg);
+        numerical += falg.dot(increment);
       } else {
         Vector internalNext(map);
         c.system.internalForce(x, internalNext);
         falg.update(0.5 + alpha1, internalNext, 0.5 - alpha1, internal, 0.0);
         numerical += falg.dot(increment) - (c.system.internalForce(x, internalNext) - storedBefore);
       }
+      c.system.commitContact();
+      numerical -= c.system.contactEnergy() - contactBefore;
       s.energy.numerical += numerical;
       s.d.update(1.0, x, 0.0);
       s.v.update(1.0, dv, 1.0);

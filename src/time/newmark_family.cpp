@@ -94,6 +94,7 @@ void runNewmarkFamily(IntegratorContext& c, const NewmarkCoefficients& k,
       v1(map), nextInternal(map), nextDamping(map), increment(map), mean(map);
 
   s.energy.stored = c.system.internalForce(s.d, internal);
+  c.system.commitContact();
   s.dampingForce(s.v, damping);
   s.externalForce(0.0, load);
   // a_0 = M^-1 (P_0 - F_0 - C v_0).
@@ -130,6 +131,8 @@ void runNewmarkFamily(IntegratorContext& c, const NewmarkCoefficients& k,
     step.kinematics(x, a1, v1);
     const double storedBefore = s.energy.stored, kineticBefore = s.kineticEnergy(s.v);
     s.energy.stored = c.system.internalForce(x, nextInternal);
+    const double contactBefore = c.system.contactEnergy();
+    c.system.commitContact();
     s.dampingForce(v1, nextDamping);
     increment.update(1.0, x, -1.0, s.d, 0.0);
     // Trapezoidal power of the loads (and of the supports, whose reactions are the residual of
@@ -170,7 +173,8 @@ void runNewmarkFamily(IntegratorContext& c, const NewmarkCoefficients& k,
     s.energy.damping += dissipated;
     // What the scheme itself adds or removes, from its discrete energy identity.
     s.energy.numerical += external + supports - dissipated - (s.energy.kinetic - kineticBefore) -
-                          (s.energy.stored - storedBefore);
+                          (s.energy.stored - storedBefore) -
+                          (c.system.contactEnergy() - contactBefore);
     if ((n + 1) % model.output.interval == 0 || n + 1 == steps)
       s.write(next, internal);
   }

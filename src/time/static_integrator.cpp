@@ -61,6 +61,7 @@ public:
       state.linkBroken = &c.fracture.broken();
       state.energy = energy;
       state.energy.fracture = c.fracture.energy();
+      state.energy.contact = c.system.contactEnergy();
       c.output.write(state);
     };
     write(0.0);
@@ -96,6 +97,7 @@ public:
         throw SolutionError(message.str());
       }
       energy.stored = c.system.internalForce(x, internal);
+      c.system.commitContact();
       // External work of loads and supports: at equilibrium they balance F_int, so the
       // trapezoidal rule on F_int . dx integrates their power.
       Vector step(c.system.ownedMap());

@@ -10,10 +10,13 @@
 
 #include "fracsim/geometry/lattice.hpp"
 #include "fracsim/parallel/tpetra_types.hpp"
+#include "fracsim/physics/contact.hpp"
 #include "fracsim/physics/material.hpp"
 
 #include <Kokkos_Core.hpp>
 
+#include <array>
+#include <memory>
 #include <vector>
 
 namespace fracsim {
@@ -21,13 +24,39 @@ namespace fracsim {
 /// The values of a vector's owned entries, on the host.
 std::vector<double> hostCopy(const Vector& vector);
 
-/// Distributed links of one lattice and the kernels over them.
+class ContactSystem;
+
+/// Distributed links of one lattice and the kernels over them, and the contact between cells
+/// they do not link (parallel/contact_system.hpp), which every force below includes once
+/// enableContact() has been called.
 class LinkSystem {
 public:
   /// Builds maps, ghosting and the graph; `owner` gives the rank of every node (the same on all
   /// ranks of `comm`).
   LinkSystem(const Lattice& lattice, const Material& material, const std::vector<int>& owner,
              const Teuchos::RCP<const Comm>& comm);
+  ~LinkSystem();
+
+  /// Adds the contact of unlinked cells to every internal force and tangent from now on (no
+  /// effect when the list disables it or the cells have no polygons); `linksCanBreak` when
+  /// fracture is on.
+  void enableContact(const ContactParameters& parameters, bool linksCanBreak);
+  /// The contact, or null when it is off.
+  const ContactSystem* contact() const { return contact_.get(); }
+  /// Accepts the contact's friction state at the last force evaluation: schemes call it once
+  /// per step, after evaluating the forces at the accepted state.
+  void commitContact();
+  /// The contact column of energy.csv at the last commit [J]: penalty and friction-spring
+  /// energy plus the slip dissipation so far.
+  double contactEnergy() const;
+  /// The contact potential (penalty and friction springs) at the last force evaluation [J].
+  double contactPotential() const;
+  /// Adds to the Jacobian graph the unlinked pairs that touched in the last force evaluation
+  /// and had no entries (collective); returns whether the graph grew. Matrices created before
+  /// keep the old graph: a solve that did not converge should then start again.
+  bool addContactCouplings();
+  /// Contact forces alone at d (owned dofs, zero when contact is off) (collective).
+  void contactForce(const Vector& d, Vector& force) const;
 
   /// Owned dofs, node by node in ownedNodes() order: the space of displacements and residuals.
   const Teuchos::RCP<const Map>& ownedMap() const { return ownedMap_; }
@@ -111,10 +140,24 @@ private:
   /// Imports the ghost displacements of `d` into the overlap vector.
   void gather(const Vector& d) const;
 
+  /// (Re)builds the Jacobian graph from the local links and the contact couplings.
+  void buildGraph();
+  /// The link forces and the fracture criterion of internalForceCheckingFracture(), without
+  /// contact.
+  double linkForceCheckingFracture(const Vector& d, Vector& force, int& failures) const;
+  /// Adds the contact forces at d to `force`, and their stiffness to `tangent` when not null.
+  void addContact(const Vector& d, Vector& force, CrsMatrix* tangent) const;
+
   /// Computes, once, where each link's 6 x 6 block goes in the matrix values (-1 for the
   /// entries of rows not owned here and of constrained rows or columns).
   void computeTangentOffsets(const CrsMatrix& tangent) const;
 
+  const Lattice& lattice_;
+  std::vector<int> owner_;
+  std::unique_ptr<ContactSystem> contact_;
+  std::vector<std::array<int, 2>> contactCouplings_; ///< global node pairs added to the graph
+  std::vector<int> localIndex_;                      ///< per global node, -1 when not local
+  std::vector<char> constrainedFlags_;               ///< per global dof
   Teuchos::RCP<const Comm> comm_;
   Teuchos::RCP<const Map> ownedMap_, overlapMap_;
   Teuchos::RCP<const Import> importer_;

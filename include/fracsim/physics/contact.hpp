@@ -1,6 +1,6 @@
 #pragma once
-// Parameters of the penalty contact between unlinked cells (MODEL.md section 4). The contact
-// law itself lands with the contact issue.
+// Parameters of the penalty contact between unlinked cells (MODEL.md section 4); the law is in
+// physics/polygon_contact.hpp, the search and assembly in parallel/contact_system.hpp.
 
 #include <Teuchos_ParameterList.hpp>
 
@@ -9,7 +9,7 @@ namespace fracsim {
 /// Contact settings, in SI units.
 struct ContactParameters {
   bool enabled = true;
-  double penaltyStiffness = 0.0;    ///< k_p [N/m^3]: normal force = k_p * overlap area * t
+  double penaltyStiffness = 0.0;    ///< k_p [N/m^3]; 0: from the links' stiffness
   double frictionCoefficient = 0.0; ///< Coulomb mu [-]
 };
 

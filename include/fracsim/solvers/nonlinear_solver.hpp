@@ -56,12 +56,12 @@ public:
   /// `linear` Stratimikos' (empty: Amesos2 KLU2 on one rank, Belos GMRES with Ifpack2 block
   /// Jacobi on several). `path` names the Time Integrator list in messages; InputError on a
   /// solver that cannot work here (Amesos2 on several ranks gives wrong answers in 13.2).
-  NonlinearSolver(const LinkSystem& system, const Teuchos::ParameterList& nonlinear,
+  NonlinearSolver(LinkSystem& system, const Teuchos::ParameterList& nonlinear,
                   const Teuchos::ParameterList& linear, const NewtonSettings& settings,
                   const std::string& path);
   /// The solver of a scheme's steps, configured from its validated Time Integrator list (Newton
   /// settings, Nonlinear Solver, Linear Solver), with the constrained dofs already set.
-  NonlinearSolver(const LinkSystem& system, const Teuchos::ParameterList& timeIntegrator,
+  NonlinearSolver(LinkSystem& system, const Teuchos::ParameterList& timeIntegrator,
                   const std::vector<char>& constrained);
   ~NonlinearSolver();
 
@@ -70,13 +70,17 @@ public:
   void setConstrainedDofs(const std::vector<char>& constrained);
 
   /// Solves r(x) = 0 from the guess in `x` (updated in place), with the prescribed values of the
-  /// constrained dofs in `prescribed`.
+  /// constrained dofs in `prescribed`. When contact touched pairs the Jacobian graph did not
+  /// couple, the graph grows and a solve that failed starts again from the guess.
   SolveReport solve(NonlinearProblem& problem, Vector& x, const Vector& prescribed);
 
   /// The Stratimikos list in use, defaults filled.
   const Teuchos::ParameterList& linearSolverParameters() const;
 
 private:
+  /// One NOX solve on the current graph.
+  SolveReport solveOnce(NonlinearProblem& problem, Vector& x, const Vector& prescribed);
+
   struct Impl;
   std::unique_ptr<Impl> impl_;
 };

@@ -1,0 +1,164 @@
+#pragma once
+// Contact between unlinked cells over MPI ranks (MODEL.md section 4, law in
+// physics/polygon_contact.hpp).
+//
+// Only cells with a free face can touch a cell they are not linked to: cells on the lattice's
+// outer boundary (their polygon's perimeter is not covered by their links' facets) and cells with
+// a broken link. Those "surface" cells are replicated on every rank (an Import from the owned
+// dofs), binned every evaluation in a uniform grid of twice the largest cell radius, so that the
+// search costs O(surface cells); each rank computes every pair that touches one of its owned
+// cells, in the same order on any number of ranks, and sums into its own rows only, so the forces
+// do not depend on the number of ranks.
+//
+// Friction has a history (the elongation of each pair's spring): evaluations compute a trial
+// state from the last committed one, and commit() accepts the last evaluation's.
+
+#include "fracsim/geometry/lattice.hpp"
+#include "fracsim/parallel/tpetra_types.hpp"
+#include "fracsim/physics/contact.hpp"
+#include "fracsim/physics/polygon_contact.hpp"
+
+#include <algorithm>
+#include <array>
+#include <cstdint>
+#include <unordered_map>
+#include <unordered_set>
+#include <vector>
+
+namespace fracsim {
+
+/// The contact search and forces of one lattice's surface cells.
+class ContactSystem {
+public:
+  /// `owner` gives the rank of every node; `ownedMap` is the dofs' owned map (3 per node).
+  /// When links can break, every cell is a surface cell from the start. `linkStiffness` (the
+  /// mean EA / l) sets the penalty when the parameters leave it at 0.
+  ContactSystem(const Lattice& lattice, const ContactParameters& parameters,
+                const std::vector<int>& owner, const Teuchos::RCP<const Map>& ownedMap,
+                bool linksCanBreak, double linkStiffness);
+  /// The penalty k_p in use [N/m^3].
+  double penaltyStiffness() const { return parameters_.penaltyStiffness; }
+
+  /// Whether contact can act at all (enabled, and the cells have polygons).
+  bool active() const { return active_; }
+
+  /// Links that broke become free faces (one flag per global link).
+  void setBrokenLinks(const std::vector<char>& broken);
+
+  /// Dofs whose value is prescribed (one flag per global dof): no tangent entries there.
+  void setConstrainedDofs(const std::vector<char>& constrained);
+
+  /// Adds the contact forces at the owned displacements d to `force` (owned dofs); keeps the
+  /// trial friction state. Returns the number of touching pairs (collective).
+  int addForce(const Vector& d, Vector& force);
+
+  /// Adds the contact stiffness of the last addForce() to `tangent` (owned rows; central
+  /// differences of each pair's force). Pairs without entries in the graph (unlinked and not
+  /// marked coupled) get their diagonal blocks only.
+  void addTangent(CrsMatrix& tangent);
+
+  /// The touching pairs of the last addForce() that have no entries in the graph.
+  std::vector<std::array<int, 2>> uncoupledPairs() const;
+  /// Records that the graph now couples the unlinked pair (a, b).
+  void markCoupled(int a, int b) {
+    coupled_.insert(key(std::min(a, b), std::max(a, b)));
+    candidatesStale_ = true;
+  }
+
+  /// Accepts the friction state of the last addForce() and books its slip dissipation.
+  void commit();
+
+  /// Contact potential (penalty and friction springs) of the last addForce() [J] (collective).
+  double potential() const { return potential_; }
+  /// Potential of the last commit() plus all the slip dissipation committed so far: the
+  /// `contact` column of energy.csv [J].
+  double energy() const { return committedPotential_ + dissipated_; }
+  /// Touching pairs of the last addForce() on this rank (global node ids, each pair once on the
+  /// rank that owns its first cell) and their overlap areas [m^2].
+  struct Touch {
+    int a = 0, b = 0;
+    double area = 0.0;
+  };
+  const std::vector<Touch>& touches() const { return touches_; }
+  /// Number of surface cells (those that can touch).
+  int numSurfaceCells() const { return static_cast<int>(surface_.size()); }
+
+private:
+  /// One pair found by the last addForce(): its global nodes, indices into the surface arrays,
+  /// the trial state and its force.
+  struct Pair {
+    int a = 0, b = 0;     ///< global nodes, a < b
+    int ia = 0, ib = 0;   ///< indices in surface_
+    bool coupled = false; ///< whether the graph has its off-diagonal blocks
+    double slip = 0.0, dissipated = 0.0;
+    double force[6] = {0, 0, 0, 0, 0, 0};
+  };
+
+  /// A pair of surface cells i < j that may touch before the next listing.
+  struct Candidate {
+    int i = 0, j = 0;
+    bool ownsA = false;   ///< whether this rank owns the first cell (and books the pair's energy)
+    bool coupled = false; ///< whether the graph has its off-diagonal blocks
+    double reach = 0.0;   ///< sum of the two cells' radii [m]
+  };
+  /// Lists the candidate pairs from the current centres (Verlet list with a skin).
+  void listCandidates();
+  /// The force of a candidate pair at the trial state; keeps it when the cells touch, and sums
+  /// its energies when this rank owns the first cell.
+  void evaluatePair(const Candidate& candidate, double& potential, double& dissipated,
+                    double& touching);
+  /// Rebuilds the surface set and its replicated map and import.
+  void rebuildSurface();
+  /// Surface cell i as placed by the last addForce().
+  PlacedCell placedCell(int i) const {
+    return {placed_.data() + placedOffset_[i], placedOffset_[i + 1] - placedOffset_[i], centre_[i]};
+  }
+  /// The pose of surface cell i in the displacements `x` (3 per surface cell).
+  CellPose pose(int i, const std::vector<double>& x) const;
+  /// The constants of the pair (a, b).
+  ContactLaw law(int a, int b) const;
+  /// Key of the unordered pair a < b.
+  static std::uint64_t key(int a, int b) {
+    return (static_cast<std::uint64_t>(a) << 32) | static_cast<std::uint32_t>(b);
+  }
+
+  const Lattice& lattice_;
+  ContactParameters parameters_;
+  std::vector<int> owner_;
+  Teuchos::RCP<const Map> ownedMap_;
+  int rank_ = 0;
+  bool active_ = false;
+
+  std::unordered_map<std::uint64_t, int> linkOf_; ///< pair key -> link id
+  std::unordered_set<std::uint64_t> coupled_;     ///< unlinked pairs the graph couples
+  std::vector<char> brokenLink_;                  ///< per global link
+  std::vector<char> constrained_;                 ///< per global dof
+  std::vector<char> boundaryCell_;                ///< per node: its perimeter has a free part
+  std::vector<double> cellRadius_;                ///< per node: max |vertex - nucleus| [m]
+  std::vector<double> cellSize_;                  ///< per node: sqrt(cell area) [m]
+  double maxRadius_ = 0.0;
+  double minimumArea_ = 0.0;
+
+  std::vector<int> surface_; ///< surface cells, sorted global ids
+  Teuchos::RCP<const Map> surfaceMap_;
+  Teuchos::RCP<const Import> surfaceImport_;
+  Teuchos::RCP<Vector> surfaceDisplacement_;
+  std::vector<double> trial_, committed_; ///< surface displacements of the last evaluation / commit
+  std::vector<int> placedOffset_;         ///< per surface cell, its first vertex in placed_
+  std::vector<Point2> placed_;            ///< current vertices of the surface cells
+  std::vector<Point2> centre_;            ///< current nuclei of the surface cells
+
+  std::unordered_map<std::uint64_t, double> committedSlip_;
+  std::vector<Pair> pairs_;
+  std::vector<Touch> touches_;
+  double potential_ = 0.0, committedPotential_ = 0.0, dissipated_ = 0.0;
+  double lastDissipation_ = 0.0;         ///< slip dissipation of the last addForce(), all ranks [J]
+  int touchingPairs_ = 0;                ///< touching pairs of the last addForce(), all ranks
+  std::vector<int> binStart_, binCells_; ///< the grid of the last listing
+  std::vector<Candidate> candidates_;
+  std::vector<double> listed_; ///< surface displacements when the candidates were listed
+  bool candidatesStale_ = true;
+  double skin_ = 0.0; ///< how much closer than their radii candidates are listed [m]
+};
+
+} // namespace fracsim

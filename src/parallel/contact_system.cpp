@@ -1,0 +1,426 @@
+#include "fracsim/parallel/contact_system.hpp"
+
+#include "fracsim/physics/polygon_contact.hpp"
+
+#include <Teuchos_CommHelpers.hpp>
+#include <Teuchos_OrdinalTraits.hpp>
+
+#include <algorithm>
+#include <cmath>
+
+namespace fracsim {
+
+ContactSystem::ContactSystem(const Lattice& lattice, const ContactParameters& parameters,
+                             const std::vector<int>& owner, const Teuchos::RCP<const Map>& ownedMap,
+                             bool linksCanBreak, double linkStiffness)
+    : lattice_(lattice), parameters_(parameters), owner_(owner), ownedMap_(ownedMap),
+      rank_(ownedMap->getComm()->getRank()) {
+  active_ = parameters.enabled && lattice.hasPolygons();
+  const int numNodes = lattice.numNodes();
+  brokenLink_.assign(static_cast<std::size_t>(lattice.numLinks()), 0);
+  constrained_.assign(3 * static_cast<std::size_t>(numNodes), 0);
+  if (!active_)
+    return;
+  std::vector<double> covered(static_cast<std::size_t>(numNodes), 0.0);
+  for (int k = 0; k < lattice.numLinks(); ++k) {
+    linkOf_[key(std::min(lattice.linkNode1[k], lattice.linkNode2[k]),
+                std::max(lattice.linkNode1[k], lattice.linkNode2[k]))] = k;
+    covered[lattice.linkNode1[k]] += lattice.facetLength[k];
+    covered[lattice.linkNode2[k]] += lattice.facetLength[k];
+  }
+  boundaryCell_.assign(static_cast<std::size_t>(numNodes), 0);
+  cellRadius_.assign(static_cast<std::size_t>(numNodes), 0.0);
+  cellSize_.assign(static_cast<std::size_t>(numNodes), 0.0);
+  double smallestArea = 1.0e300;
+  for (int c = 0; c < numNodes; ++c) {
+    const Point2* vertex = lattice.polygonVertex.data() + lattice.polygonOffset[c];
+    const int count = lattice.numCellVertices(c);
+    double perimeter = 0.0, radius = 0.0;
+    for (int k = 0; k < count; ++k) {
+      const Point2& p = vertex[k];
+      const Point2& q = vertex[(k + 1) % count];
+      perimeter += std::hypot(q.x - p.x, q.y - p.y);
+      radius = std::max(radius, std::hypot(p.x - lattice.nucleus[c].x, p.y - lattice.nucleus[c].y));
+    }
+    // When links can break every cell may open a face: all of them are on the surface from the
+    // start, so that breaks never renumber it.
+    boundaryCell_[c] = linksCanBreak || perimeter - covered[c] > 1.0e-6 * perimeter ? 1 : 0;
+    cellRadius_[c] = radius;
+    cellSize_[c] = std::sqrt(std::max(lattice.cellArea[c], 0.0));
+    maxRadius_ = std::max(maxRadius_, radius);
+    if (lattice.cellArea[c] > 0.0)
+      smallestArea = std::min(smallestArea, lattice.cellArea[c]);
+  }
+  // Facets shared by neighbours clip to slivers of round-off size; an overlap this small is
+  // a depth of about 1e-10 cell sizes.
+  minimumArea_ = 1.0e-10 * smallestArea;
+  if (parameters_.penaltyStiffness <= 0.0) {
+    double meanSize = 0.0;
+    for (double size : cellSize_)
+      meanSize += size / numNodes;
+    parameters_.penaltyStiffness = linkStiffness / (lattice.thickness * meanSize);
+  }
+  // Candidates are listed again once a vertex moved by half the skin: a quarter of the largest
+  // cell radius keeps listings rare without listing many more pairs.
+  skin_ = 0.25 * maxRadius_;
+  rebuildSurface();
+}
+
+void ContactSystem::rebuildSurface() {
+  std::vector<int> surface;
+  std::vector<char> onSurface(boundaryCell_);
+  for (std::size_t k = 0; k < brokenLink_.size(); ++k)
+    if (brokenLink_[k])
+      onSurface[lattice_.linkNode1[k]] = onSurface[lattice_.linkNode2[k]] = 1;
+  for (std::size_t c = 0; c < onSurface.size(); ++c)
+    if (onSurface[c])
+      surface.push_back(static_cast<int>(c));
+  if (surfaceMap_ && surface == surface_)
+    return;
+
+  // Carry the committed displacements of cells that stay on the surface; new ones start from
+  // their first evaluation (their friction history is empty anyway).
+  // Every run starts from d = 0.
+  std::vector<double> committed(3 * surface.size(), committed_.empty() ? 0.0 : NAN);
+  for (std::size_t i = 0, j = 0; i < surface.size() && !committed_.empty(); ++i) {
+    while (j < surface_.size() && surface_[j] < surface[i])
+      ++j;
+    if (j < surface_.size() && surface_[j] == surface[i])
+      for (int k = 0; k < 3; ++k)
+        committed[3 * i + k] = committed_[3 * j + k];
+  }
+  surface_ = std::move(surface);
+  committed_ = std::move(committed);
+  placedOffset_.assign(1, 0);
+  for (int c : surface_)
+    placedOffset_.push_back(placedOffset_.back() + lattice_.numCellVertices(c));
+  placed_.resize(static_cast<std::size_t>(placedOffset_.back()));
+  trial_.clear();
+  pairs_.clear();
+  candidatesStale_ = true;
+  std::vector<GlobalOrdinal> dofs;
+  dofs.reserve(3 * surface_.size());
+  for (int node : surface_)
+    for (int k = 0; k < 3; ++k)
+      dofs.push_back(3 * static_cast<GlobalOrdinal>(node) + k);
+  const auto invalid = Teuchos::OrdinalTraits<Tpetra::global_size_t>::invalid();
+  surfaceMap_ = Teuchos::rcp(
+      new Map(invalid, Teuchos::ArrayView<const GlobalOrdinal>(dofs), 0, ownedMap_->getComm()));
+  surfaceImport_ = Teuchos::rcp(new Import(ownedMap_, surfaceMap_));
+  surfaceDisplacement_ = Teuchos::rcp(new Vector(surfaceMap_));
+}
+
+void ContactSystem::setBrokenLinks(const std::vector<char>& broken) {
+  if (!active_ || broken == brokenLink_)
+    return;
+  if (static_cast<int>(surface_.size()) < lattice_.numNodes() || candidatesStale_) {
+    brokenLink_ = broken;
+    candidatesStale_ = true;
+    rebuildSurface();
+    return;
+  }
+  // Every cell is on the surface (surface index = node id): the newly broken links' cells,
+  // adjacent by construction, become candidates; nothing else changes.
+  for (std::size_t k = 0; k < broken.size(); ++k) {
+    if (!broken[k] || brokenLink_[k])
+      continue;
+    const int a = std::min(lattice_.linkNode1[k], lattice_.linkNode2[k]);
+    const int b = std::max(lattice_.linkNode1[k], lattice_.linkNode2[k]);
+    if (owner_[a] != rank_ && owner_[b] != rank_)
+      continue;
+    Candidate candidate;
+    candidate.i = a;
+    candidate.j = b;
+    candidate.ownsA = owner_[a] == rank_;
+    candidate.reach = cellRadius_[a] + cellRadius_[b];
+    candidate.coupled = true;
+    candidates_.push_back(candidate);
+  }
+  brokenLink_ = broken;
+}
+
+void ContactSystem::setConstrainedDofs(const std::vector<char>& constrained) {
+  constrained_ = constrained;
+}
+
+CellPose ContactSystem::pose(int i, const std::vector<double>& x) const {
+  const int c = surface_[i];
+  CellPose p;
+  p.vertices = lattice_.polygonVertex.data() + lattice_.polygonOffset[c];
+  p.count = lattice_.numCellVertices(c);
+  p.nucleus = lattice_.nucleus[c];
+  p.u = x[3 * i];
+  p.v = x[3 * i + 1];
+  p.psi = x[3 * i + 2];
+  return p;
+}
+
+ContactLaw ContactSystem::law(int a, int b) const {
+  const double size = 0.5 * (cellSize_[a] + cellSize_[b]);
+  const double t = lattice_.thickness;
+  return {parameters_.penaltyStiffness * t / size, parameters_.penaltyStiffness * t * size,
+          parameters_.frictionCoefficient};
+}
+
+void ContactSystem::listCandidates() {
+  // Bins of side 2 (max radius + skin) over the current nuclei: two cells can only touch before
+  // the next listing when their nuclei are closer than the sum of their radii and the skin, so
+  // in the same or an adjacent bin. The grid and its visiting order depend on the surface cells
+  // only, so each row sums its pairs in the same order on any number of ranks.
+  const int n = static_cast<int>(surface_.size());
+  const auto& centre = centre_;
+  double xmin = 1e300, ymin = 1e300, xmax = -1e300, ymax = -1e300;
+  for (int i = 0; i < n; ++i) {
+    xmin = std::min(xmin, centre[i].x);
+    xmax = std::max(xmax, centre[i].x);
+    ymin = std::min(ymin, centre[i].y);
+    ymax = std::max(ymax, centre[i].y);
+  }
+  double side = 2.0 * maxRadius_ + skin_;
+  // Fragments flying far apart must not make the grid huge: at most about 4 bins per cell.
+  while (n > 0 && ((xmax - xmin) / side + 1.0) * ((ymax - ymin) / side + 1.0) > 4.0 * n + 16.0)
+    side *= 2.0;
+  const int nx = n > 0 ? static_cast<int>((xmax - xmin) / side) + 1 : 0;
+  const int ny = n > 0 ? static_cast<int>((ymax - ymin) / side) + 1 : 0;
+  auto binOf = [&](int i, int& bx, int& by) {
+    bx = std::min(nx - 1, static_cast<int>((centre[i].x - xmin) / side));
+    by = std::min(ny - 1, static_cast<int>((centre[i].y - ymin) / side));
+  };
+  binStart_.assign(static_cast<std::size_t>(nx) * ny + 1, 0);
+  binCells_.resize(static_cast<std::size_t>(n));
+  for (int i = 0; i < n; ++i) {
+    int bx, by;
+    binOf(i, bx, by);
+    ++binStart_[static_cast<std::size_t>(by) * nx + bx + 1];
+  }
+  for (std::size_t b = 1; b < binStart_.size(); ++b)
+    binStart_[b] += binStart_[b - 1];
+  {
+    std::vector<int> fill(binStart_.begin(), binStart_.end() - 1);
+    for (int i = 0; i < n; ++i) {
+      int bx, by;
+      binOf(i, bx, by);
+      binCells_[fill[static_cast<std::size_t>(by) * nx + bx]++] = i;
+    }
+  }
+
+  candidates_.clear();
+  for (int i = 0; i < n; ++i) {
+    const int a = surface_[i];
+    const bool ownsA = owner_[a] == rank_;
+    int bx, by;
+    binOf(i, bx, by);
+    for (int cy = std::max(0, by - 1); cy <= std::min(ny - 1, by + 1); ++cy)
+      for (int cx = std::max(0, bx - 1); cx <= std::min(nx - 1, bx + 1); ++cx) {
+        const std::size_t bin = static_cast<std::size_t>(cy) * nx + cx;
+        for (int e = binStart_[bin]; e < binStart_[bin + 1]; ++e) {
+          const int j = binCells_[e];
+          if (j <= i)
+            continue;
+          const int b = surface_[j];
+          if (!ownsA && owner_[b] != rank_)
+            continue;
+          const double dx = centre[j].x - centre[i].x, dy = centre[j].y - centre[i].y;
+          const double reach = cellRadius_[a] + cellRadius_[b];
+          if (dx * dx + dy * dy >= (reach + skin_) * (reach + skin_))
+            continue;
+          const auto link = linkOf_.find(key(a, b));
+          if (link != linkOf_.end() && !brokenLink_[link->second])
+            continue; // the beam carries intact neighbours
+          Candidate candidate;
+          candidate.i = i;
+          candidate.j = j;
+          candidate.ownsA = ownsA;
+          candidate.reach = reach;
+          candidate.coupled = link != linkOf_.end() || coupled_.count(key(a, b)) > 0;
+          candidates_.push_back(candidate);
+        }
+      }
+  }
+  listed_ = trial_;
+  candidatesStale_ = false;
+}
+
+void ContactSystem::evaluatePair(const Candidate& candidate, double& potential, double& dissipated,
+                                 double& touching) {
+  const int i = candidate.i, j = candidate.j;
+  const int a = surface_[i], b = surface_[j];
+  double increment[6];
+  for (int k = 0; k < 3; ++k) {
+    increment[k] = trial_[3 * i + k] - committed_[3 * i + k];
+    increment[3 + k] = trial_[3 * j + k] - committed_[3 * j + k];
+  }
+  const PlacedCell first = placedCell(i), second = placedCell(j);
+  if (separatedAlongCentres(first, second))
+    return;
+  double committedSlip = 0.0;
+  if (parameters_.frictionCoefficient > 0.0) {
+    const auto slip = committedSlip_.find(key(a, b));
+    if (slip != committedSlip_.end())
+      committedSlip = slip->second;
+  }
+  const PairForce f =
+      contactPairForce(first, second, increment, committedSlip, law(a, b), minimumArea_);
+  if (!f.touching)
+    return;
+  Pair pair;
+  pair.a = a;
+  pair.b = b;
+  pair.ia = i;
+  pair.ib = j;
+  pair.coupled = candidate.coupled;
+  pair.slip = f.slip;
+  std::copy(f.force, f.force + 6, pair.force);
+  pairs_.push_back(pair);
+  if (candidate.ownsA) {
+    potential += f.potential;
+    dissipated += f.dissipated;
+    touching += 1.0;
+    touches_.push_back({a, b, f.area});
+  }
+}
+
+int ContactSystem::addForce(const Vector& d, Vector& force) {
+  pairs_.clear();
+  touches_.clear();
+  potential_ = lastDissipation_ = 0.0;
+  touchingPairs_ = 0;
+  if (!active_)
+    return 0;
+  surfaceDisplacement_->doImport(d, *surfaceImport_, Tpetra::INSERT);
+  {
+    const auto view = surfaceDisplacement_->getLocalViewHost(Tpetra::Access::ReadOnly);
+    trial_.assign(view.data(), view.data() + view.extent(0));
+  }
+  const int n = static_cast<int>(surface_.size());
+  for (int i = 0; i < 3 * n; ++i)
+    if (std::isnan(committed_[i]))
+      committed_[i] = trial_[i];
+
+  centre_.resize(static_cast<std::size_t>(n));
+  double farthest = 0.0; // how far a vertex moved since the candidates were listed
+  for (int i = 0; i < n; ++i) {
+    const int c = surface_[i];
+    const Point2& X = lattice_.nucleus[c];
+    centre_[i] = {X.x + trial_[3 * i], X.y + trial_[3 * i + 1]};
+    placeCell(pose(i, trial_), placed_.data() + placedOffset_[i]);
+    if (!candidatesStale_) {
+      const double du = trial_[3 * i] - listed_[3 * i], dv = trial_[3 * i + 1] - listed_[3 * i + 1];
+      farthest =
+          std::max(farthest, std::sqrt(du * du + dv * dv) +
+                                 std::abs(trial_[3 * i + 2] - listed_[3 * i + 2]) * cellRadius_[c]);
+    }
+  }
+  if (candidatesStale_ || 2.0 * farthest >= skin_)
+    listCandidates();
+
+  double potential = 0.0, dissipated = 0.0, touching = 0.0;
+  for (const Candidate& candidate : candidates_) {
+    const double dx = centre_[candidate.j].x - centre_[candidate.i].x;
+    const double dy = centre_[candidate.j].y - centre_[candidate.i].y;
+    if (dx * dx + dy * dy >= candidate.reach * candidate.reach)
+      continue;
+    evaluatePair(candidate, potential, dissipated, touching);
+  }
+
+  {
+    const auto f = force.getLocalViewHost(Tpetra::Access::ReadWrite);
+    for (const Pair& pair : pairs_)
+      for (int end = 0; end < 2; ++end) {
+        const int node = end == 0 ? pair.a : pair.b;
+        if (owner_[node] != rank_)
+          continue;
+        const LocalOrdinal row = ownedMap_->getLocalElement(3 * static_cast<GlobalOrdinal>(node));
+        for (int k = 0; k < 3; ++k)
+          f(row + k, 0) += pair.force[3 * end + k];
+      }
+  }
+  double local[3] = {potential, dissipated, touching}, global[3] = {0, 0, 0};
+  Teuchos::reduceAll(*ownedMap_->getComm(), Teuchos::REDUCE_SUM, 3, local, global);
+  potential_ = global[0];
+  lastDissipation_ = global[1];
+  touchingPairs_ = static_cast<int>(global[2]);
+  return touchingPairs_;
+}
+
+void ContactSystem::addTangent(CrsMatrix& tangent) {
+  // fillComplete is collective: every rank goes on when any touches.
+  if (touchingPairs_ == 0)
+    return;
+  tangent.resumeFill();
+  for (const Pair& pair : pairs_) {
+    // Central differences of the pair force, with the same committed history.
+    const int nodes[2] = {pair.a, pair.b};
+    const int index[2] = {pair.ia, pair.ib};
+    const double size = 0.5 * (cellSize_[pair.a] + cellSize_[pair.b]);
+    const auto slip = committedSlip_.find(key(pair.a, pair.b));
+    const double committedSlip = slip == committedSlip_.end() ? 0.0 : slip->second;
+    const ContactLaw pairLaw = law(pair.a, pair.b);
+    double stiffness[6][6];
+    std::vector<double> x = trial_;
+    for (int column = 0; column < 6; ++column) {
+      const int dof = 3 * index[column / 3] + column % 3;
+      const double h = column % 3 == 2 ? 1.0e-7 : 1.0e-7 * size;
+      double forces[2][6];
+      for (int s = 0; s < 2; ++s) {
+        x[dof] = trial_[dof] + (s == 0 ? h : -h);
+        double increment[6];
+        for (int k = 0; k < 3; ++k) {
+          increment[k] = x[3 * pair.ia + k] - committed_[3 * pair.ia + k];
+          increment[3 + k] = x[3 * pair.ib + k] - committed_[3 * pair.ib + k];
+        }
+        const PairForce f = contactPairForce(pose(pair.ia, x), pose(pair.ib, x), increment,
+                                             committedSlip, pairLaw, minimumArea_);
+        std::copy(f.force, f.force + 6, forces[s]);
+      }
+      x[dof] = trial_[dof];
+      for (int row = 0; row < 6; ++row)
+        stiffness[row][column] = (forces[0][row] - forces[1][row]) / (2.0 * h);
+    }
+    for (int row = 0; row < 6; ++row) {
+      const int rowNode = nodes[row / 3];
+      const GlobalOrdinal rowDof = 3 * static_cast<GlobalOrdinal>(rowNode) + row % 3;
+      if (owner_[rowNode] != rank_ || constrained_[rowDof])
+        continue;
+      GlobalOrdinal columns[6];
+      double values[6];
+      int count = 0;
+      for (int column = 0; column < 6; ++column) {
+        // Pairs the graph does not couple get their diagonal blocks only.
+        if (!pair.coupled && column / 3 != row / 3)
+          continue;
+        const GlobalOrdinal columnDof =
+            3 * static_cast<GlobalOrdinal>(nodes[column / 3]) + column % 3;
+        if (constrained_[columnDof])
+          continue;
+        columns[count] = columnDof;
+        values[count++] = stiffness[row][column];
+      }
+      tangent.sumIntoGlobalValues(rowDof, Teuchos::ArrayView<const GlobalOrdinal>(columns, count),
+                                  Teuchos::ArrayView<const double>(values, count));
+    }
+  }
+  tangent.fillComplete();
+}
+
+std::vector<std::array<int, 2>> ContactSystem::uncoupledPairs() const {
+  std::vector<std::array<int, 2>> pairs;
+  for (const Pair& pair : pairs_)
+    if (!pair.coupled)
+      pairs.push_back({pair.a, pair.b});
+  return pairs;
+}
+
+void ContactSystem::commit() {
+  if (!active_ || trial_.size() != committed_.size())
+    return;
+  committed_ = trial_;
+  committedSlip_.clear();
+  for (const Pair& pair : pairs_)
+    if (pair.slip != 0.0)
+      committedSlip_[key(pair.a, pair.b)] = pair.slip;
+  committedPotential_ = potential_;
+  dissipated_ += lastDissipation_;
+}
+
+} // namespace fracsim

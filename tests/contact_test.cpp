@@ -1,0 +1,331 @@
+// Contact between unlinked cells (MODEL.md section 4) against independent references: the exact
+// overlap of two squares, the area gradient and the force against central differences of the
+// area and of the potential, Coulomb's cap on friction, an undeformed lattice that never touches,
+// two cells that collide elastically (penetration against the spring-mass solution, energy kept
+// to 1 %), and a notched bar whose crack closes in compression and carries the load again.
+
+#include "fracsim/geometry/geometry_source.hpp"
+#include "fracsim/io/parameters.hpp"
+#include "fracsim/parallel/contact_system.hpp"
+#include "fracsim/physics/polygon_contact.hpp"
+
+#include "test_support.hpp"
+
+#include <Teuchos_DefaultMpiComm.hpp>
+#include <gtest/gtest.h>
+#include <mpi.h>
+
+#include <algorithm>
+#include <cmath>
+#include <filesystem>
+#include <random>
+#include <sstream>
+
+namespace fs = std::filesystem;
+using namespace fracsim;
+
+namespace {
+
+/// A regular polygon of `count` vertices and circumradius r around the origin.
+std::vector<Point2> regularPolygon(int count, double r, double phase) {
+  std::vector<Point2> vertices;
+  for (int k = 0; k < count; ++k) {
+    const double angle = phase + 2.0 * M_PI * k / count;
+    vertices.push_back({r * std::cos(angle), r * std::sin(angle)});
+  }
+  return vertices;
+}
+
+CellPose at(const std::vector<Point2>& polygon, double u, double v, double psi) {
+  CellPose pose;
+  pose.vertices = polygon.data();
+  pose.count = static_cast<int>(polygon.size());
+  pose.nucleus = {0.0, 0.0};
+  pose.u = u;
+  pose.v = v;
+  pose.psi = psi;
+  return pose;
+}
+
+/// The six dofs of a pair as poses.
+void place(const std::vector<Point2>& a, const std::vector<Point2>& b, const double q[6],
+           CellPose& pa, CellPose& pb) {
+  pa = at(a, q[0], q[1], q[2]);
+  pb = at(b, q[3], q[4], q[5]);
+}
+
+} // namespace
+
+TEST(PolygonContact, OverlapOfOffsetSquaresIsExact) {
+  const std::vector<Point2> square{{-0.5, -0.5}, {0.5, -0.5}, {0.5, 0.5}, {-0.5, 0.5}};
+  const Overlap o = cellOverlap(at(square, 0.0, 0.0, 0.0), at(square, 0.5, 0.25, 0.0));
+  EXPECT_NEAR(o.area, 0.5 * 0.75, 1e-15);
+  EXPECT_NEAR(o.centroid.x, 0.25, 1e-15);
+  EXPECT_NEAR(o.centroid.y, 0.125, 1e-15);
+  // Moving b right or up shrinks the overlap by its height or width; moving a does the opposite.
+  EXPECT_NEAR(o.gradient[3], -0.75, 1e-15);
+  EXPECT_NEAR(o.gradient[4], -0.5, 1e-15);
+  EXPECT_NEAR(o.gradient[0], 0.75, 1e-15);
+  EXPECT_NEAR(o.gradient[1], 0.5, 1e-15);
+  // Squares side by side share an edge and do not overlap.
+  EXPECT_EQ(cellOverlap(at(square, 0.0, 0.0, 0.0), at(square, 1.0, 0.0, 0.0)).area, 0.0);
+  EXPECT_EQ(cellOverlap(at(square, 0.0, 0.0, 0.0), at(square, 1.5, 0.2, 0.3)).area, 0.0);
+}
+
+TEST(PolygonContact, AreaGradientMatchesCentralDifferences) {
+  std::mt19937_64 random(3);
+  std::uniform_real_distribution<double> unit(-1.0, 1.0);
+  const auto a = regularPolygon(6, 1.0, 0.1), b = regularPolygon(5, 0.8, 0.4);
+  double worst = 0.0;
+  int cases = 0;
+  for (int trial = 0; trial < 200 && cases < 50; ++trial) {
+    double q[6] = {0.1 * unit(random),       0.1 * unit(random), 3.0 * unit(random),
+                   1.4 + 0.3 * unit(random), 0.5 * unit(random), 3.0 * unit(random)};
+    CellPose pa, pb;
+    place(a, b, q, pa, pb);
+    const Overlap o = cellOverlap(pa, pb);
+    if (o.area < 1e-3)
+      continue;
+    ++cases;
+    for (int k = 0; k < 6; ++k) {
+      const double h = 1e-6, saved = q[k];
+      q[k] = saved + h;
+      place(a, b, q, pa, pb);
+      const double plus = cellOverlap(pa, pb).area;
+      q[k] = saved - h;
+      place(a, b, q, pa, pb);
+      const double minus = cellOverlap(pa, pb).area;
+      q[k] = saved;
+      worst = std::max(worst, std::abs((plus - minus) / (2 * h) - o.gradient[k]));
+    }
+  }
+  EXPECT_EQ(cases, 50);
+  EXPECT_LT(worst, 1e-7);
+}
+
+TEST(PolygonContact, FrictionlessForceIsTheGradientOfThePotential) {
+  const auto a = regularPolygon(7, 1.0, 0.0), b = regularPolygon(4, 0.9, 0.3);
+  const ContactLaw law{2.0, 0.0, 0.0};
+  const double zero[6] = {0, 0, 0, 0, 0, 0};
+  double q[6] = {0.02, -0.01, 0.3, 1.5, 0.2, -0.7};
+  CellPose pa, pb;
+  place(a, b, q, pa, pb);
+  const PairForce f = contactPairForce(pa, pb, zero, 0.0, law, 0.0);
+  ASSERT_TRUE(f.touching);
+  for (int k = 0; k < 6; ++k) {
+    const double h = 1e-6, saved = q[k];
+    q[k] = saved + h;
+    place(a, b, q, pa, pb);
+    const double plus = contactPairForce(pa, pb, zero, 0.0, law, 0.0).potential;
+    q[k] = saved - h;
+    place(a, b, q, pa, pb);
+    const double minus = contactPairForce(pa, pb, zero, 0.0, law, 0.0).potential;
+    q[k] = saved;
+    EXPECT_NEAR((plus - minus) / (2 * h), f.force[k], 1e-8 * (1.0 + std::abs(f.force[k])));
+  }
+  // Action and reaction: the translational forces balance.
+  EXPECT_NEAR(f.force[0] + f.force[3], 0.0, 1e-12);
+  EXPECT_NEAR(f.force[1] + f.force[4], 0.0, 1e-12);
+}
+
+TEST(PolygonContact, FrictionSticksThenSlipsAtTheCoulombLimit) {
+  // A square of side 0.8 pressed by a depth 0.01 into the flat face of a unit square.
+  const std::vector<Point2> square{{-0.5, -0.5}, {0.5, -0.5}, {0.5, 0.5}, {-0.5, 0.5}};
+  const std::vector<Point2> small{{-0.4, -0.4}, {0.4, -0.4}, {0.4, 0.4}, {-0.4, 0.4}};
+  const ContactLaw law{1.0e3, 1.0e3, 0.5};
+  const CellPose a = at(square, 0.0, 0.0, 0.0), b = at(small, 0.89, 0.0, 0.0);
+  const double normal = law.normalStiffness * 0.008 * 0.8; // k A |S|
+  const double limit = 0.5 * normal / law.tangentialStiffness;
+  // A small tangential motion of b sticks: the spring's force, no dissipation.
+  const double nudge[6] = {0, 0, 0, 0, 0.2 * limit, 0};
+  const PairForce stick = contactPairForce(a, b, nudge, 0.0, law, 0.0);
+  EXPECT_NEAR(stick.slip, 0.2 * limit, 1e-15);
+  EXPECT_NEAR(stick.force[4], law.tangentialStiffness * 0.2 * limit, 1e-12);
+  EXPECT_NEAR(stick.force[1], -law.tangentialStiffness * 0.2 * limit, 1e-12);
+  EXPECT_EQ(stick.dissipated, 0.0);
+  EXPECT_NEAR(stick.force[3], -normal, 1e-9); // pushes b away: dW/du_b < 0
+  // A large one slips: |F_t| = mu |F_n|, and slip beyond the limit dissipates mu F_n per metre.
+  const double large[6] = {0, 0, 0, 0, 3.0 * limit, 0};
+  const PairForce slip = contactPairForce(a, b, large, 0.0, law, 0.0);
+  EXPECT_NEAR(slip.force[4], 0.5 * normal, 1e-12);
+  EXPECT_NEAR(slip.dissipated, 0.5 * normal * 2.0 * limit, 1e-12);
+}
+
+TEST(ContactSystem, UndeformedLatticeNeverTouches) {
+  // A Voronoi lattice with every link broken: each cell is on the surface, and still no pair
+  // overlaps until the cells move.
+  Teuchos::ParameterList geometry;
+  geometry.set("Type", "Voronoi");
+  auto& voronoi = geometry.sublist("Voronoi");
+  voronoi.set("Domain", Teuchos::Array<double>(std::vector<double>{0.0, 0.0, 0.05, 0.03}));
+  voronoi.set("Cell Size", 0.002);
+  fillDefaults(geometry, geometryValidParameters());
+  const Lattice lattice = buildLattice(geometry, "Geometry", 2400.0, ".");
+  const auto comm = Teuchos::rcp(new Teuchos::MpiComm<int>(MPI_COMM_WORLD));
+  std::vector<int> owner(static_cast<std::size_t>(lattice.numNodes()), 0);
+  std::vector<GlobalOrdinal> dofs;
+  if (comm->getRank() == 0)
+    for (GlobalOrdinal k = 0; k < 3 * lattice.numNodes(); ++k)
+      dofs.push_back(k);
+  const auto map = Teuchos::rcp(new Map(Teuchos::OrdinalTraits<Tpetra::global_size_t>::invalid(),
+                                        Teuchos::ArrayView<const GlobalOrdinal>(dofs), 0, comm));
+  ContactParameters parameters;
+  parameters.penaltyStiffness = 1e13;
+  ContactSystem contact(lattice, parameters, owner, map, false, 0.0);
+  ASSERT_TRUE(contact.active());
+  const int boundary = contact.numSurfaceCells();
+  EXPECT_GT(boundary, 0);
+  EXPECT_LT(boundary, lattice.numNodes() / 2);
+  contact.setBrokenLinks(std::vector<char>(static_cast<std::size_t>(lattice.numLinks()), 1));
+  EXPECT_EQ(contact.numSurfaceCells(), lattice.numNodes());
+  Vector d(map), force(map);
+  EXPECT_EQ(contact.addForce(d, force), 0);
+  EXPECT_EQ(force.normInf(), 0.0);
+  // A cell pushed by a tenth of its size into its neighbours touches them.
+  {
+    const auto view = d.getLocalViewHost(Tpetra::Access::ReadWrite);
+    if (comm->getRank() == 0)
+      view(3 * (lattice.numNodes() / 2), 0) = 2e-4;
+  }
+  EXPECT_GE(contact.addForce(d, force), 1);
+  EXPECT_GT(contact.potential(), 0.0);
+}
+
+namespace {
+
+fs::path scratch(const std::string& name) {
+  return fracsim::testing::scratch("contact", name);
+}
+
+using fracsim::testing::readCsv;
+
+int run(const fs::path& dir, const std::string& deck) {
+  std::string message;
+  const int status = fracsim::testing::runDeckIn(dir, deck, &message);
+  if (!message.empty())
+    ADD_FAILURE() << message;
+  return status;
+}
+
+} // namespace
+
+TEST(ContactDeck, TwoCellsBounceElasticallyWithoutPassingThrough) {
+  // Two 1 cm square cells, unlinked by a notch, thrown at each other at 1 m/s each. Their flat
+  // faces form a spring k = k_p t h on the relative motion: with the reduced mass m / 2 the
+  // deepest penetration is v_rel sqrt(m / (2 k)) and the cells leave with their speeds.
+  const double kp = 1.0e13, t = 0.1, h = 0.01, m = 2400.0 * t * h * h;
+  const double k = kp * t * h, depth = 2.0 * std::sqrt(0.5 * m / k);
+  const auto dir = scratch("bounce");
+  std::ostringstream deck;
+  deck << R"xml(<ParameterList name="fracsim">
+  <ParameterList name="Geometry"><Parameter name="Type" type="string" value="Regular"/>
+    <Parameter name="Notches" type="Array(double)" value="{0.009, 0.0, 0.011, 0.01}"/>
+    <ParameterList name="Regular"><Parameter name="Domain" type="Array(double)" value="{0.0, 0.0, 0.02, 0.01}"/>
+      <Parameter name="Spacing" type="double" value="0.01"/></ParameterList></ParameterList>
+  <ParameterList name="Fracture"><Parameter name="Enabled" type="bool" value="false"/></ParameterList>
+  <ParameterList name="Contact"><Parameter name="Penalty Stiffness" type="double" value="1.0e13"/></ParameterList>
+  <ParameterList name="Initial Conditions">
+    <ParameterList name="left"><Parameter name="Node IDs" type="Array(int)" value="{0}"/>
+      <Parameter name="Velocity" type="Array(double)" value="{1.0, 0.0, 0.0}"/></ParameterList>
+    <ParameterList name="right"><Parameter name="Node IDs" type="Array(int)" value="{1}"/>
+      <Parameter name="Velocity" type="Array(double)" value="{-1.0, 0.0, 0.0}"/></ParameterList>
+  </ParameterList>
+  <ParameterList name="Time Integrator"><Parameter name="Type" type="string" value="Central Difference"/>
+    <Parameter name="Time Step" type="double" value="1.0e-8"/>
+    <Parameter name="Final Time" type="double" value="1.0e-5"/></ParameterList>
+  <ParameterList name="Output"><Parameter name="Directory" type="string" value="results"/>
+    <Parameter name="Interval" type="int" value="5"/>
+    <Parameter name="Tracked Nodes" type="Array(int)" value="{0, 1}"/></ParameterList>
+</ParameterList>
+)xml";
+  ASSERT_EQ(run(dir, deck.str()), 0);
+  const auto tracked = readCsv(dir / "results" / "tracked.csv");
+  double deepest = 0.0;
+  for (std::size_t r = 0; r + 1 < tracked.size(); r += 2)
+    deepest = std::max(deepest, tracked[r][2] - tracked[r + 1][2]);
+  std::cout << "deepest penetration " << deepest << " m, spring-mass " << depth << " m\n";
+  EXPECT_NEAR(deepest, depth, 0.03 * depth);
+  const auto energy = readCsv(dir / "results" / "energy.csv");
+  const double before = energy.front()[1], after = energy.back()[1];
+  std::cout << "kinetic energy before " << before << " J, after " << after << " J\n";
+  EXPECT_NEAR(before, m, 1e-12);
+  EXPECT_NEAR(after, before, 0.01 * before);
+  EXPECT_EQ(energy.back()[3], 0.0); // apart again: no contact energy left
+  // The cells move apart at their speeds: u grows by 1 m/s after the bounce.
+  EXPECT_LT(tracked[tracked.size() - 2][2], 0.0);
+  EXPECT_GT(tracked.back()[2], 0.0);
+}
+
+TEST(ContactDeck, NotchedBarCrackClosesAndCarriesCompression) {
+  // A 10 x 4 square lattice of 1 cm cells, notched over its lower half at mid-length, is pulled
+  // until the ligament breaks, then pushed back: across the closed crack, contact must carry the
+  // compression with the stiffness of the rows of links in series with the contact faces
+  // (k_p t h = 1e10 N/m against EA / l = 3e9 N/m per link), and the faces must not pass through
+  // each other.
+  const auto dir = scratch("notched");
+  const std::string deck = R"xml(<ParameterList name="fracsim">
+  <ParameterList name="Geometry"><Parameter name="Type" type="string" value="Regular"/>
+    <Parameter name="Notches" type="Array(double)" value="{0.046, 0.0, 0.054, 0.02}"/>
+    <ParameterList name="Regular"><Parameter name="Domain" type="Array(double)" value="{0.0, 0.0, 0.1, 0.04}"/>
+      <Parameter name="Spacing" type="double" value="0.01"/></ParameterList></ParameterList>
+  <ParameterList name="Fracture">
+    <Parameter name="Critical Strain Mean" type="double" value="1.0e-4"/>
+    <Parameter name="Critical Strain Std Dev" type="double" value="0.0"/>
+    <Parameter name="Critical Rotation Mean" type="double" value="1.0"/>
+    <Parameter name="Critical Rotation Std Dev" type="double" value="0.0"/></ParameterList>
+  <ParameterList name="Contact"><Parameter name="Penalty Stiffness" type="double" value="1.0e13"/></ParameterList>
+  <ParameterList name="Boundary Conditions">
+    <ParameterList name="left"><Parameter name="Region" type="Array(double)" value="{0.0, 0.0, 0.006, 0.04}"/>
+      <Parameter name="Dofs" type="string" value="u v psi"/></ParameterList>
+    <ParameterList name="right held"><Parameter name="Region" type="Array(double)" value="{0.094, 0.0, 0.1, 0.04}"/>
+      <Parameter name="Dofs" type="string" value="v psi"/></ParameterList>
+    <ParameterList name="right"><Parameter name="Region" type="Array(double)" value="{0.094, 0.0, 0.1, 0.04}"/>
+      <Parameter name="Dofs" type="string" value="u"/>
+      <Parameter name="Displacement" type="double" value="4.0e-5"/>
+      <ParameterList name="Time Function"><Parameter name="Type" type="string" value="Table"/>
+        <Parameter name="Times" type="Array(double)" value="{0.0, 1.0, 2.0}"/>
+        <Parameter name="Values" type="Array(double)" value="{0.0, 1.0, -1.0}"/></ParameterList></ParameterList>
+  </ParameterList>
+  <ParameterList name="Time Integrator"><Parameter name="Type" type="string" value="Static"/>
+    <Parameter name="Final Time" type="double" value="2.0"/>
+    <ParameterList name="Static"><Parameter name="Load Steps" type="int" value="40"/></ParameterList></ParameterList>
+  <ParameterList name="Output"><Parameter name="Directory" type="string" value="results"/>
+    <Parameter name="Interval" type="int" value="1"/>
+    <Parameter name="Tracked Nodes" type="Array(int)" value="{4, 5}"/>
+    <ParameterList name="Force Displacement"><Parameter name="Region" type="Array(double)" value="{0.094, 0.0, 0.1, 0.04}"/></ParameterList>
+  </ParameterList>
+</ParameterList>
+)xml";
+  ASSERT_EQ(run(dir, deck), 0);
+  const auto curve = readCsv(dir / "results" / "force_displacement.csv");
+  // Columns: time, u, v, psi, fx, fy, moment. First step: the notched bar, elastic.
+  const double notchedStiffness = curve[1][4] / curve[1][1];
+  double peak = 0.0;
+  for (const auto& row : curve)
+    peak = std::max(peak, row[4]);
+  // Fully cracked at the end of the pull: no force.
+  const auto& pulled = curve[20];
+  ASSERT_NEAR(pulled[0], 1.0, 1e-12);
+  EXPECT_LT(std::abs(pulled[4]), 1e-6 * peak);
+  // At the end of the push the crack is closed: each of the 4 rows is 8 links (the ninth broke
+  // or was cut) in series with the contact faces.
+  const auto& pushed = curve.back();
+  const double rowStiffness = 1.0 / (8.0 / 3.0e9 + 1.0 / 1.0e10);
+  const double expected = 4.0 * rowStiffness;
+  const double pushedStiffness = pushed[4] / pushed[1];
+  std::cout << "notched " << notchedStiffness << " N/m, peak " << peak << " N, closed crack "
+            << pushedStiffness << " N/m (rows of links and faces in series " << expected
+            << " N/m)\n";
+  EXPECT_LT(pushed[4], 0.0);
+  EXPECT_NEAR(pushedStiffness, expected, 0.01 * expected);
+  // Across the crack (nodes 4 and 5 on the bottom row) the faces stay within the penalty's
+  // depth: the force per face over k_p t h.
+  const auto tracked = readCsv(dir / "results" / "tracked.csv");
+  const auto& left = tracked[tracked.size() - 2];
+  const auto& right = tracked.back();
+  const double penetration = left[2] - right[2];
+  const double faceDepth = std::abs(pushed[4]) / 4.0 / 1.0e10;
+  std::cout << "penetration " << penetration << " m, face spring " << faceDepth << " m\n";
+  EXPECT_GT(penetration, 0.0);
+  EXPECT_LT(penetration, 1.5 * faceDepth);
+}
