@@ -329,3 +329,101 @@ TEST(ContactDeck, NotchedBarCrackClosesAndCarriesCompression) {
   EXPECT_GT(penetration, 0.0);
   EXPECT_LT(penetration, 1.5 * faceDepth);
 }
+
+namespace {
+
+/// Two 1 cm cells thrown at each other by `integrator` (a Time Integrator list's body).
+std::string bounceDeck(const std::string& integrator) {
+  return R"xml(<ParameterList name="fracsim">
+  <ParameterList name="Geometry"><Parameter name="Type" type="string" value="Regular"/>
+    <Parameter name="Notches" type="Array(double)" value="{0.009, 0.0, 0.011, 0.01}"/>
+    <ParameterList name="Regular"><Parameter name="Domain" type="Array(double)" value="{0.0, 0.0, 0.02, 0.01}"/>
+      <Parameter name="Spacing" type="double" value="0.01"/></ParameterList></ParameterList>
+  <ParameterList name="Fracture"><Parameter name="Enabled" type="bool" value="false"/></ParameterList>
+  <ParameterList name="Contact"><Parameter name="Penalty Stiffness" type="double" value="1.0e13"/></ParameterList>
+  <ParameterList name="Initial Conditions">
+    <ParameterList name="left"><Parameter name="Node IDs" type="Array(int)" value="{0}"/>
+      <Parameter name="Velocity" type="Array(double)" value="{1.0, 0.0, 0.0}"/></ParameterList>
+    <ParameterList name="right"><Parameter name="Node IDs" type="Array(int)" value="{1}"/>
+      <Parameter name="Velocity" type="Array(double)" value="{-1.0, 0.0, 0.0}"/></ParameterList>
+  </ParameterList>
+  <ParameterList name="Time Integrator">)xml" +
+         integrator + R"xml(</ParameterList>
+  <ParameterList name="Output"><Parameter name="Directory" type="string" value="results"/>
+    <Parameter name="Interval" type="int" value="5"/>
+    <Parameter name="Tracked Nodes" type="Array(int)" value="{0, 1}"/></ParameterList>
+</ParameterList>
+)xml";
+}
+
+} // namespace
+
+TEST(ContactDeck, NewmarkBouncesWithItsJacobian) {
+  // The implicit trapezoidal rule on the same collision: Newton with the contact stiffness
+  // (the pair is unlinked, so the graph first grows by it), the energy kept to 1 %.
+  const auto dir = scratch("bounce_newmark");
+  ASSERT_EQ(run(dir, bounceDeck(R"xml(<Parameter name="Type" type="string" value="Newmark"/>
+    <Parameter name="Time Step" type="double" value="1.0e-7"/>
+    <Parameter name="Final Time" type="double" value="1.0e-5"/>)xml")),
+            0);
+  const auto energy = readCsv(dir / "results" / "energy.csv");
+  const double before = energy.front()[1], after = energy.back()[1];
+  std::cout << "Newmark: kinetic energy before " << before << " J, after " << after << " J\n";
+  EXPECT_NEAR(after, before, 0.01 * before);
+  const auto tracked = readCsv(dir / "results" / "tracked.csv");
+  double deepest = 0.0;
+  for (std::size_t r = 0; r + 1 < tracked.size(); r += 2)
+    deepest = std::max(deepest, tracked[r][2] - tracked[r + 1][2]);
+  const double m = 2400.0 * 0.1 * 1e-4, k = 1.0e13 * 0.1 * 0.01;
+  EXPECT_NEAR(deepest, 2.0 * std::sqrt(0.5 * m / k), 0.05 * 2.0 * std::sqrt(0.5 * m / k));
+  EXPECT_GT(tracked.back()[2], 0.0); // moving apart again
+}
+
+TEST(ContactDeck, FrictionStopsASlidingCellWhereCoulombSays) {
+  // A 1 cm cell pressed by 100 N onto a fixed one and launched sideways at 1 m/s: friction
+  // mu N decelerates it, so it stops after v^2 / (2 mu N / m), its kinetic energy all
+  // dissipated by slip into the contact column.
+  const double mu = 0.5, N = 100.0, v0 = 1.0, m = 2400.0 * 0.1 * 1e-4;
+  const double stop = v0 * v0 / (2.0 * mu * N / m);
+  const auto dir = scratch("friction");
+  const std::string deck = R"xml(<ParameterList name="fracsim">
+  <ParameterList name="Geometry"><Parameter name="Type" type="string" value="Regular"/>
+    <Parameter name="Notches" type="Array(double)" value="{0.0, 0.009, 0.01, 0.011}"/>
+    <ParameterList name="Regular"><Parameter name="Domain" type="Array(double)" value="{0.0, 0.0, 0.01, 0.02}"/>
+      <Parameter name="Spacing" type="double" value="0.01"/></ParameterList></ParameterList>
+  <ParameterList name="Fracture"><Parameter name="Enabled" type="bool" value="false"/></ParameterList>
+  <ParameterList name="Contact"><Parameter name="Friction Coefficient" type="double" value="0.5"/></ParameterList>
+  <ParameterList name="Boundary Conditions">
+    <ParameterList name="ground"><Parameter name="Node IDs" type="Array(int)" value="{0}"/>
+      <Parameter name="Dofs" type="string" value="u v psi"/></ParameterList>
+    <ParameterList name="no tipping"><Parameter name="Node IDs" type="Array(int)" value="{1}"/>
+      <Parameter name="Dofs" type="string" value="psi"/></ParameterList>
+  </ParameterList>
+  <ParameterList name="Loads"><ParameterList name="weight"><Parameter name="Node IDs" type="Array(int)" value="{1}"/>
+    <Parameter name="Total Force" type="Array(double)" value="{0.0, -100.0, 0.0}"/></ParameterList></ParameterList>
+  <ParameterList name="Initial Conditions"><ParameterList name="launch"><Parameter name="Node IDs" type="Array(int)" value="{1}"/>
+    <Parameter name="Velocity" type="Array(double)" value="{1.0, 0.0, 0.0}"/></ParameterList></ParameterList>
+  <ParameterList name="Time Integrator"><Parameter name="Type" type="string" value="Central Difference"/>
+    <Parameter name="Time Step" type="double" value="1.0e-7"/>
+    <Parameter name="Final Time" type="double" value="8.0e-4"/></ParameterList>
+  <ParameterList name="Output"><Parameter name="Directory" type="string" value="results"/>
+    <Parameter name="Interval" type="int" value="100"/>
+    <Parameter name="Tracked Nodes" type="Array(int)" value="{1}"/></ParameterList>
+</ParameterList>
+)xml";
+  ASSERT_EQ(run(dir, deck), 0);
+  const auto tracked = readCsv(dir / "results" / "tracked.csv");
+  const double travelled = tracked.back()[2];
+  std::cout << "slid " << travelled << " m, Coulomb " << stop << " m\n";
+  EXPECT_NEAR(travelled, stop, 0.03 * stop);
+  // At rest (the last two rows agree) and the books closed.
+  EXPECT_NEAR(tracked[tracked.size() - 2][2], travelled, 1e-3 * stop);
+  const auto energy = readCsv(dir / "results" / "energy.csv");
+  const auto& last = energy.back();
+  const double initial = 0.5 * m * v0 * v0;
+  std::cout << "contact column " << last[3] << " J of the initial " << initial
+            << " J, balance error " << last[8] << " J\n";
+  EXPECT_LT(last[1], 1e-3 * initial);
+  EXPECT_NEAR(last[3], initial, 0.02 * initial);
+  EXPECT_LT(std::abs(last[8]), 0.01 * initial);
+}

@@ -10,9 +10,13 @@
 #include <gtest/gtest.h>
 #include <mpi.h>
 
+#include <algorithm>
+#include <array>
 #include <cmath>
 #include <filesystem>
 #include <fstream>
+#include <iostream>
+#include <iterator>
 #include <numeric>
 #include <sstream>
 
@@ -224,4 +228,64 @@ TEST(Bending, ALinkBreaksAtItsRotationThreshold) {
   const auto broken = brokenLinks(dir / "results" / "links.csv");
   ASSERT_EQ(broken.size(), 1u);
   EXPECT_DOUBLE_EQ(broken[0][2], 0.5);
+}
+
+namespace {
+
+/// A 4 cm x 2 cm random lattice pulled apart by its right edge, with Fracture/Seed `seed`.
+std::string randomBarDeck(int seed) {
+  return R"xml(<ParameterList name="fracsim">
+  <ParameterList name="Geometry"><Parameter name="Type" type="string" value="Voronoi"/>
+    <ParameterList name="Voronoi"><Parameter name="Domain" type="Array(double)" value="{0.0, 0.0, 0.04, 0.02}"/>
+      <Parameter name="Cell Size" type="double" value="0.002"/></ParameterList></ParameterList>
+  <ParameterList name="Fracture"><Parameter name="Seed" type="int" value=")xml" +
+         std::to_string(seed) + R"xml("/></ParameterList>
+  <ParameterList name="Boundary Conditions">
+    <ParameterList name="left"><Parameter name="Region" type="Array(double)" value="{0.0, 0.0, 0.003, 0.02}"/>
+      <Parameter name="Dofs" type="string" value="u v psi"/></ParameterList>
+    <ParameterList name="right"><Parameter name="Region" type="Array(double)" value="{0.037, 0.0, 0.04, 0.02}"/>
+      <Parameter name="Dofs" type="string" value="u v psi"/>
+      <Parameter name="Displacement" type="double" value="1.2e-5"/>
+      <ParameterList name="Time Function"><Parameter name="Type" type="string" value="Ramp"/>
+        <Parameter name="Duration" type="double" value="1.0e-4"/></ParameterList></ParameterList>
+  </ParameterList>
+  <ParameterList name="Time Integrator"><Parameter name="Type" type="string" value="Central Difference"/>
+    <Parameter name="Final Time" type="double" value="1.0e-4"/>
+    <ParameterList name="Central Difference"><Parameter name="Time Step Fraction" type="double" value="0.4"/></ParameterList></ParameterList>
+  <ParameterList name="Output"><Parameter name="Directory" type="string" value="results"/>
+    <Parameter name="Interval" type="int" value="100000"/></ParameterList>
+</ParameterList>
+)xml";
+}
+
+/// The (i, j) of the broken links of a run.
+std::vector<std::pair<int, int>> brokenPairs(const fs::path& dir) {
+  std::vector<std::pair<int, int>> pairs;
+  for (const auto& link : brokenLinks(dir / "results" / "links.csv"))
+    pairs.emplace_back(static_cast<int>(link[0]), static_cast<int>(link[1]));
+  std::sort(pairs.begin(), pairs.end());
+  return pairs;
+}
+
+} // namespace
+
+TEST(RandomLattice, CrackPatternFollowsTheFractureSeed) {
+  // The same seed gives the same cracks (and, by cli_two_ranks, on any number of ranks); another
+  // seed draws other thresholds and so other cracks in the same lattice.
+  std::vector<std::pair<int, int>> runs[3];
+  const int seeds[3] = {1, 1, 2};
+  for (int r = 0; r < 3; ++r) {
+    const fs::path dir = scratch("random_bar_" + std::to_string(r));
+    ASSERT_EQ(run(dir, randomBarDeck(seeds[r])), 0);
+    runs[r] = brokenPairs(dir);
+  }
+  ASSERT_GT(runs[0].size(), 10u) << "the pull must crack the bar";
+  EXPECT_EQ(runs[0], runs[1]);
+  EXPECT_NE(runs[0], runs[2]);
+  std::vector<std::pair<int, int>> common;
+  std::set_intersection(runs[0].begin(), runs[0].end(), runs[2].begin(), runs[2].end(),
+                        std::back_inserter(common));
+  std::cout << runs[0].size() << " and " << runs[2].size() << " links broke with seeds 1 and 2, "
+            << common.size() << " in both\n";
+  EXPECT_LT(common.size(), runs[0].size());
 }
