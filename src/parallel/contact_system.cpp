@@ -95,6 +95,7 @@ void ContactSystem::rebuildSurface() {
   for (int c : surface_)
     placedOffset_.push_back(placedOffset_.back() + lattice_.numCellVertices(c));
   placed_.resize(static_cast<std::size_t>(placedOffset_.back()));
+  placedAt_.assign(surface_.size(), -1);
   trial_.clear();
   pairs_.clear();
   candidatesStale_ = true;
@@ -233,11 +234,13 @@ void ContactSystem::listCandidates() {
           candidate.ownsA = ownsA;
           candidate.reach = reach;
           candidate.coupled = link != linkOf_.end() || coupled_.count(key(a, b)) > 0;
+          candidate.gap = projectionGap(placedCell(i), placedCell(j));
           candidates_.push_back(candidate);
         }
       }
   }
   listed_ = trial_;
+  moved_.assign(static_cast<std::size_t>(n), 0.0);
   candidatesStale_ = false;
 }
 
@@ -287,6 +290,7 @@ int ContactSystem::addForce(const Vector& d, Vector& force) {
   touchingPairs_ = 0;
   if (!active_)
     return 0;
+  ++evaluation_;
   surfaceDisplacement_->doImport(d, *surfaceImport_, Tpetra::INSERT);
   {
     const auto view = surfaceDisplacement_->getLocalViewHost(Tpetra::Access::ReadOnly);
@@ -303,12 +307,11 @@ int ContactSystem::addForce(const Vector& d, Vector& force) {
     const int c = surface_[i];
     const Point2& X = lattice_.nucleus[c];
     centre_[i] = {X.x + trial_[3 * i], X.y + trial_[3 * i + 1]};
-    placeCell(pose(i, trial_), placed_.data() + placedOffset_[i]);
     if (!candidatesStale_) {
       const double du = trial_[3 * i] - listed_[3 * i], dv = trial_[3 * i + 1] - listed_[3 * i + 1];
-      farthest =
-          std::max(farthest, std::sqrt(du * du + dv * dv) +
-                                 std::abs(trial_[3 * i + 2] - listed_[3 * i + 2]) * cellRadius_[c]);
+      moved_[i] = std::sqrt(du * du + dv * dv) +
+                  std::abs(trial_[3 * i + 2] - listed_[3 * i + 2]) * cellRadius_[c];
+      farthest = std::max(farthest, moved_[i]);
     }
   }
   if (candidatesStale_ || 2.0 * farthest >= skin_)
@@ -316,6 +319,9 @@ int ContactSystem::addForce(const Vector& d, Vector& force) {
 
   double potential = 0.0, dissipated = 0.0, touching = 0.0;
   for (const Candidate& candidate : candidates_) {
+    // Projections on a fixed axis move by at most the vertices' displacements.
+    if (candidate.gap > moved_[candidate.i] + moved_[candidate.j])
+      continue;
     const double dx = centre_[candidate.j].x - centre_[candidate.i].x;
     const double dy = centre_[candidate.j].y - centre_[candidate.i].y;
     if (dx * dx + dy * dy >= candidate.reach * candidate.reach)

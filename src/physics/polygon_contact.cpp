@@ -53,6 +53,19 @@ bool separatedAlongCentres(const PlacedCell& a, const PlacedCell& b) {
   return reachA <= reachB + 1.0e-9 * (ax * ax + ay * ay);
 }
 
+double projectionGap(const PlacedCell& a, const PlacedCell& b) {
+  const double length = std::hypot(b.centre.x - a.centre.x, b.centre.y - a.centre.y);
+  if (length <= 0.0)
+    return -1.0;
+  const double ax = (b.centre.x - a.centre.x) / length, ay = (b.centre.y - a.centre.y) / length;
+  double reachA = -1e300, reachB = 1e300;
+  for (int k = 0; k < a.count; ++k)
+    reachA = std::max(reachA, a.vertices[k].x * ax + a.vertices[k].y * ay);
+  for (int k = 0; k < b.count; ++k)
+    reachB = std::min(reachB, b.vertices[k].x * ax + b.vertices[k].y * ay);
+  return reachB - reachA;
+}
+
 namespace {
 
 /// Places a cell into `buffer` (at most kMaxVertices / 2 vertices).

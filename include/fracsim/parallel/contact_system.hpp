@@ -100,6 +100,9 @@ private:
     bool ownsA = false;   ///< whether this rank owns the first cell (and books the pair's energy)
     bool coupled = false; ///< whether the graph has its off-diagonal blocks
     double reach = 0.0;   ///< sum of the two cells' radii [m]
+    /// Gap between their projections on the line between their nuclei when listed [m]: while
+    /// the two cells' vertices moved less than that in all, the pair cannot touch.
+    double gap = -1.0;
   };
   /// Lists the candidate pairs from the current centres (Verlet list with a skin).
   void listCandidates();
@@ -109,8 +112,13 @@ private:
                     double& touching);
   /// Rebuilds the surface set and its replicated map and import.
   void rebuildSurface();
-  /// Surface cell i as placed by the last addForce().
-  PlacedCell placedCell(int i) const {
+  /// Surface cell i at the trial state, placed on first use in an evaluation: most candidate
+  /// pairs of an intact lattice fail the radius test, so most cells are never placed.
+  PlacedCell placedCell(int i) {
+    if (placedAt_[i] != evaluation_) {
+      placeCell(pose(i, trial_), placed_.data() + placedOffset_[i]);
+      placedAt_[i] = evaluation_;
+    }
     return {placed_.data() + placedOffset_[i], placedOffset_[i + 1] - placedOffset_[i], centre_[i]};
   }
   /// The pose of surface cell i in the displacements `x` (3 per surface cell).
@@ -146,7 +154,10 @@ private:
   std::vector<double> trial_, committed_; ///< surface displacements of the last evaluation / commit
   std::vector<int> placedOffset_;         ///< per surface cell, its first vertex in placed_
   std::vector<Point2> placed_;            ///< current vertices of the surface cells
-  std::vector<Point2> centre_;            ///< current nuclei of the surface cells
+  std::vector<long> placedAt_;            ///< per surface cell, the evaluation it was placed in
+  std::vector<double> moved_;  ///< per surface cell, how far a vertex moved since the listing [m]
+  long evaluation_ = 0;        ///< addForce() calls so far
+  std::vector<Point2> centre_; ///< current nuclei of the surface cells
 
   std::unordered_map<std::uint64_t, double> committedSlip_;
   std::vector<Pair> pairs_;

@@ -40,6 +40,10 @@ void placeCell(const CellPose& pose, Point2* out);
 /// overlap by less than 1e-9 of the centres' distance): a cheap proof that they do not overlap.
 bool separatedAlongCentres(const PlacedCell& a, const PlacedCell& b);
 
+/// The distance between the projections of the two polygons on the line between their centres
+/// (negative when they overlap there) [m].
+double projectionGap(const PlacedCell& a, const PlacedCell& b);
+
 /// The overlap of two cells and the derivatives of its area with respect to their motions.
 struct Overlap {
   double area = 0.0;                       ///< A [m^2]
