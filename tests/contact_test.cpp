@@ -199,25 +199,13 @@ fs::path scratch(const std::string& name) {
 
 using fracsim::testing::readCsv;
 
-int run(const fs::path& dir, const std::string& deck) {
-  std::string message;
-  const int status = fracsim::testing::runDeckIn(dir, deck, &message);
-  if (!message.empty())
-    ADD_FAILURE() << message;
-  return status;
-}
+/// Runs a deck that must run.
+constexpr auto run = fracsim::testing::runDeckChecked;
 
-} // namespace
 
-TEST(ContactDeck, TwoCellsBounceElasticallyWithoutPassingThrough) {
-  // Two 1 cm square cells, unlinked by a notch, thrown at each other at 1 m/s each. Their flat
-  // faces form a spring k = k_p t h on the relative motion: with the reduced mass m / 2 the
-  // deepest penetration is v_rel sqrt(m / (2 k)) and the cells leave with their speeds.
-  const double kp = 1.0e13, t = 0.1, h = 0.01, m = 2400.0 * t * h * h;
-  const double k = kp * t * h, depth = 2.0 * std::sqrt(0.5 * m / k);
-  const auto dir = scratch("bounce");
-  std::ostringstream deck;
-  deck << R"xml(<ParameterList name="fracsim">
+/// Two 1 cm cells thrown at each other by `integrator` (a Time Integrator list's body).
+std::string bounceDeck(const std::string& integrator) {
+  return R"xml(<ParameterList name="fracsim">
   <ParameterList name="Geometry"><Parameter name="Type" type="string" value="Regular"/>
     <Parameter name="Notches" type="Array(double)" value="{0.009, 0.0, 0.011, 0.01}"/>
     <ParameterList name="Regular"><Parameter name="Domain" type="Array(double)" value="{0.0, 0.0, 0.02, 0.01}"/>
@@ -230,15 +218,29 @@ TEST(ContactDeck, TwoCellsBounceElasticallyWithoutPassingThrough) {
     <ParameterList name="right"><Parameter name="Node IDs" type="Array(int)" value="{1}"/>
       <Parameter name="Velocity" type="Array(double)" value="{-1.0, 0.0, 0.0}"/></ParameterList>
   </ParameterList>
-  <ParameterList name="Time Integrator"><Parameter name="Type" type="string" value="Central Difference"/>
-    <Parameter name="Time Step" type="double" value="1.0e-8"/>
-    <Parameter name="Final Time" type="double" value="1.0e-5"/></ParameterList>
+  <ParameterList name="Time Integrator">)xml" +
+         integrator + R"xml(</ParameterList>
   <ParameterList name="Output"><Parameter name="Directory" type="string" value="results"/>
     <Parameter name="Interval" type="int" value="5"/>
     <Parameter name="Tracked Nodes" type="Array(int)" value="{0, 1}"/></ParameterList>
 </ParameterList>
 )xml";
-  ASSERT_EQ(run(dir, deck.str()), 0);
+}
+
+} // namespace
+
+TEST(ContactDeck, TwoCellsBounceElasticallyWithoutPassingThrough) {
+  // Two 1 cm square cells, unlinked by a notch, thrown at each other at 1 m/s each. Their flat
+  // faces form a spring k = k_p t h on the relative motion: with the reduced mass m / 2 the
+  // deepest penetration is v_rel sqrt(m / (2 k)) and the cells leave with their speeds.
+  const double kp = 1.0e13, t = 0.1, h = 0.01, m = 2400.0 * t * h * h;
+  const double k = kp * t * h, depth = 2.0 * std::sqrt(0.5 * m / k);
+  const auto dir = scratch("bounce");
+  ASSERT_EQ(
+      run(dir, bounceDeck(R"xml(<Parameter name="Type" type="string" value="Central Difference"/>
+    <Parameter name="Time Step" type="double" value="1.0e-8"/>
+    <Parameter name="Final Time" type="double" value="1.0e-5"/>)xml")),
+      0);
   const auto tracked = readCsv(dir / "results" / "tracked.csv");
   double deepest = 0.0;
   for (std::size_t r = 0; r + 1 < tracked.size(); r += 2)
@@ -329,34 +331,6 @@ TEST(ContactDeck, NotchedBarCrackClosesAndCarriesCompression) {
   EXPECT_GT(penetration, 0.0);
   EXPECT_LT(penetration, 1.5 * faceDepth);
 }
-
-namespace {
-
-/// Two 1 cm cells thrown at each other by `integrator` (a Time Integrator list's body).
-std::string bounceDeck(const std::string& integrator) {
-  return R"xml(<ParameterList name="fracsim">
-  <ParameterList name="Geometry"><Parameter name="Type" type="string" value="Regular"/>
-    <Parameter name="Notches" type="Array(double)" value="{0.009, 0.0, 0.011, 0.01}"/>
-    <ParameterList name="Regular"><Parameter name="Domain" type="Array(double)" value="{0.0, 0.0, 0.02, 0.01}"/>
-      <Parameter name="Spacing" type="double" value="0.01"/></ParameterList></ParameterList>
-  <ParameterList name="Fracture"><Parameter name="Enabled" type="bool" value="false"/></ParameterList>
-  <ParameterList name="Contact"><Parameter name="Penalty Stiffness" type="double" value="1.0e13"/></ParameterList>
-  <ParameterList name="Initial Conditions">
-    <ParameterList name="left"><Parameter name="Node IDs" type="Array(int)" value="{0}"/>
-      <Parameter name="Velocity" type="Array(double)" value="{1.0, 0.0, 0.0}"/></ParameterList>
-    <ParameterList name="right"><Parameter name="Node IDs" type="Array(int)" value="{1}"/>
-      <Parameter name="Velocity" type="Array(double)" value="{-1.0, 0.0, 0.0}"/></ParameterList>
-  </ParameterList>
-  <ParameterList name="Time Integrator">)xml" +
-         integrator + R"xml(</ParameterList>
-  <ParameterList name="Output"><Parameter name="Directory" type="string" value="results"/>
-    <Parameter name="Interval" type="int" value="5"/>
-    <Parameter name="Tracked Nodes" type="Array(int)" value="{0, 1}"/></ParameterList>
-</ParameterList>
-)xml";
-}
-
-} // namespace
 
 TEST(ContactDeck, NewmarkBouncesWithItsJacobian) {
   // The implicit trapezoidal rule on the same collision: Newton with the contact stiffness

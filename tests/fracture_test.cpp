@@ -31,14 +31,8 @@ fs::path scratch(const std::string& name) {
 
 using fracsim::testing::readCsv;
 
-/// Runs a deck; a thrown error fails the test with its message.
-int run(const fs::path& dir, const std::string& deck) {
-  std::string message;
-  const int status = fracsim::testing::runDeckIn(dir, deck, &message);
-  if (!message.empty())
-    ADD_FAILURE() << message;
-  return status;
-}
+/// Runs a deck that must run.
+constexpr auto run = fracsim::testing::runDeckChecked;
 
 // The bar: a square lattice of 10 x 4 cells of 1 cm (thickness 0.1 m), left column held in u,
 // right column pulled by a prescribed u ramp, the bottom cell of each also held in v (so that

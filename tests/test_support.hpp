@@ -3,6 +3,7 @@
 
 #include "fracsim/app/simulation.hpp"
 
+#include <gtest/gtest.h>
 #include <mpi.h>
 
 #include <cstdlib>
@@ -69,6 +70,15 @@ inline int runDeckIn(const std::filesystem::path& dir, const std::string& deck,
   }
   std::filesystem::current_path(cwd);
   MPI_Barrier(MPI_COMM_WORLD);
+  return status;
+}
+
+/// runDeckIn() for a deck that must run: a thrown error fails the current test with its message.
+inline int runDeckChecked(const std::filesystem::path& dir, const std::string& deck) {
+  std::string message;
+  const int status = runDeckIn(dir, deck, &message);
+  if (!message.empty())
+    ADD_FAILURE() << message;
   return status;
 }
 

@@ -1,5 +1,6 @@
 #include "fracsim/parallel/contact_system.hpp"
 
+#include "fracsim/parallel/link_system.hpp"
 #include "fracsim/physics/polygon_contact.hpp"
 
 #include <Teuchos_CommHelpers.hpp>
@@ -99,14 +100,7 @@ void ContactSystem::rebuildSurface() {
   trial_.clear();
   pairs_.clear();
   candidatesStale_ = true;
-  std::vector<GlobalOrdinal> dofs;
-  dofs.reserve(3 * surface_.size());
-  for (int node : surface_)
-    for (int k = 0; k < 3; ++k)
-      dofs.push_back(3 * static_cast<GlobalOrdinal>(node) + k);
-  const auto invalid = Teuchos::OrdinalTraits<Tpetra::global_size_t>::invalid();
-  surfaceMap_ = Teuchos::rcp(
-      new Map(invalid, Teuchos::ArrayView<const GlobalOrdinal>(dofs), 0, ownedMap_->getComm()));
+  surfaceMap_ = dofMap(surface_, ownedMap_->getComm());
   surfaceImport_ = Teuchos::rcp(new Import(ownedMap_, surfaceMap_));
   surfaceDisplacement_ = Teuchos::rcp(new Vector(surfaceMap_));
 }

@@ -17,8 +17,6 @@
 
 namespace fracsim {
 
-namespace {
-
 Teuchos::RCP<const Map> dofMap(const std::vector<int>& nodes,
                                const Teuchos::RCP<const Comm>& comm) {
   std::vector<GlobalOrdinal> dofs;
@@ -29,8 +27,6 @@ Teuchos::RCP<const Map> dofMap(const std::vector<int>& nodes,
   const auto invalid = Teuchos::OrdinalTraits<Tpetra::global_size_t>::invalid();
   return Teuchos::rcp(new Map(invalid, Teuchos::ArrayView<const GlobalOrdinal>(dofs), 0, comm));
 }
-
-} // namespace
 
 LinkSystem::LinkSystem(const Lattice& lattice, const Material& material,
                        const std::vector<int>& owner, const Teuchos::RCP<const Comm>& comm)

@@ -21,6 +21,10 @@
 
 namespace fracsim {
 
+/// The map of the dofs 3 n, 3 n + 1, 3 n + 2 of each node n of `nodes`, in that order (nodes
+/// may be listed on several ranks: an overlapping map).
+Teuchos::RCP<const Map> dofMap(const std::vector<int>& nodes, const Teuchos::RCP<const Comm>& comm);
+
 /// The values of a vector's owned entries, on the host.
 std::vector<double> hostCopy(const Vector& vector);
 
