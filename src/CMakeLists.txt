@@ -15,6 +15,7 @@ add_library(fracsim_core SHARED
   io/input_deck.cpp
   io/output_directory.cpp
   io/output_settings.cpp
+  io/progress.cpp
   io/parameters.cpp
   io/run_output.cpp
   loads/conditions.cpp

@@ -41,6 +41,11 @@ add_test(NAME cli_example_decks
          COMMAND ${CMAKE_COMMAND} -DFRACSIM=$<TARGET_FILE:fracsim>
                  -DINPUTS=${PROJECT_SOURCE_DIR}/inputs -DWORK=${CMAKE_CURRENT_BINARY_DIR}/examples
                  -P ${CMAKE_CURRENT_SOURCE_DIR}/cli_example_decks.cmake)
+add_test(NAME cli_progress
+         COMMAND ${CMAKE_COMMAND} -DFRACSIM=$<TARGET_FILE:fracsim>
+                 -DDECK=${CMAKE_CURRENT_SOURCE_DIR}/data/small_deck.xml
+                 -DWORK=${CMAKE_CURRENT_BINARY_DIR}/progress
+                 -P ${CMAKE_CURRENT_SOURCE_DIR}/cli_progress.cmake)
 add_test(NAME cli_two_ranks
          COMMAND ${CMAKE_COMMAND} -DFRACSIM=$<TARGET_FILE:fracsim> -DMPIEXEC=${MPIEXEC_EXECUTABLE}
                  -DDECK=${CMAKE_CURRENT_SOURCE_DIR}/data/small_deck.xml

@@ -7,6 +7,7 @@
 #include "fracsim/io/input_deck.hpp"
 #include "fracsim/io/output_directory.hpp"
 #include "fracsim/io/parameters.hpp"
+#include "fracsim/io/progress.hpp"
 #include "fracsim/io/run_output.hpp"
 #include "fracsim/parallel/link_system.hpp"
 #include "fracsim/parallel/partition.hpp"
@@ -17,9 +18,11 @@
 #include <Teuchos_DefaultMpiComm.hpp>
 
 #include <Teuchos_CommandLineProcessor.hpp>
+#include <unistd.h>
 
 #include <algorithm>
 #include <chrono>
+#include <cstdio>
 #include <filesystem>
 #include <iostream>
 
@@ -81,7 +84,8 @@ int rankOf(MPI_Comm comm) {
 
 } // namespace
 
-int runDeck(const std::string& deckPath, MPI_Comm comm, std::ostream& log) {
+int runDeck(const std::string& deckPath, MPI_Comm comm, std::ostream& log,
+            std::ostream* progressStream, bool inPlace) {
   const bool root = rankOf(comm) == 0;
   const auto start = std::chrono::steady_clock::now();
   const auto deck = readDeckFile(deckPath);
@@ -118,7 +122,8 @@ int runDeck(const std::string& deckPath, MPI_Comm comm, std::ostream& log) {
     return 0;
   }
   FractureState fracture(model, system);
-  IntegratorContext context{model, system, output, fracture, log};
+  Progress progress(root ? progressStream : nullptr, inPlace);
+  IntegratorContext context{model, system, output, fracture, log, progress};
   integrator->run(context);
   output.finish(fracture.broken(), fracture.breakTime());
   if (root && fracture.enabled())
@@ -135,12 +140,15 @@ int runCommandLine(int argc, char* argv[], std::ostream& out, std::ostream& err)
   cli.setDocString("fracsim: dynamic failure of concrete with a lattice of Reissner beams "
                    "between rigid Voronoi cells.\nUsage: fracsim --xml=DECK.xml");
   std::string deckPath;
-  bool printDefaults = false;
+  bool printDefaults = false, quiet = false;
   std::string format = "text";
   cli.setOption("xml", &deckPath, "the input deck, a Teuchos XML parameter list (required)");
   cli.setOption("print-defaults", "no-print-defaults", &printDefaults,
                 "print every valid parameter with its default and documentation, then exit");
   cli.setOption("format", &format, "format of --print-defaults: text or markdown");
+  cli.setOption("quiet", "no-quiet", &quiet,
+                "no progress report (steps, simulated time, steps per second, time left) on "
+                "standard error");
   const auto status = cli.parse(argc, argv, &err);
   if (status == Teuchos::CommandLineProcessor::PARSE_HELP_PRINTED)
     return 0;
@@ -168,7 +176,8 @@ int runCommandLine(int argc, char* argv[], std::ostream& out, std::ostream& err)
     return 2;
   }
   try {
-    return runDeck(deckPath, MPI_COMM_WORLD, out);
+    return runDeck(deckPath, MPI_COMM_WORLD, out, quiet ? nullptr : &std::cerr,
+                   isatty(fileno(stderr)) != 0);
   } catch (const InputError& e) {
     if (root)
       err << "fracsim: error: " << e.what() << "\n";

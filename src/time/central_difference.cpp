@@ -9,6 +9,7 @@
 #include "fracsim/app/simulation.hpp"
 #include "fracsim/input_error.hpp"
 #include "fracsim/io/parameters.hpp"
+#include "fracsim/io/progress.hpp"
 #include "fracsim/registry.hpp"
 #include "fracsim/time/dynamic_state.hpp"
 #include "fracsim/time/fracture_state.hpp"
@@ -85,6 +86,7 @@ public:
     halfVelocity.update(1.0, s.v, 0.5 * dt, s.a, 0.0);
     s.write(0.0, internal);
 
+    c.progress.start(steps, steps * dt);
     for (int n = 0; n < steps; ++n) {
       const double next = (n + 1) * dt;
       // Displacement update; prescribed dofs take their values, their velocity the quotient.
@@ -167,7 +169,9 @@ public:
       if (!std::isfinite(s.energy.stored))
         throw SolutionError("Central Difference: the solution became infinite or NaN at step " +
                             std::to_string(n + 1) + " (t = " + std::to_string(next) + " s)");
+      c.progress.step(n + 1, next);
     }
+    c.progress.finish();
   }
 };
 

@@ -11,6 +11,7 @@
 
 #include "fracsim/app/simulation.hpp"
 #include "fracsim/io/parameters.hpp"
+#include "fracsim/io/progress.hpp"
 #include "fracsim/registry.hpp"
 #include "fracsim/solvers/nonlinear_solver.hpp"
 #include "fracsim/time/dynamic_state.hpp"
@@ -126,6 +127,7 @@ public:
 
     EnergyDecayingStep step(s, dt, alpha1, alpha2, stressAveraged);
     long totalIterations = 0;
+    c.progress.start(steps, steps * dt);
     for (int n = 0; n < steps; ++n) {
       const double next = (n + 1) * dt;
       s.externalForce(next - 0.5 * dt, loadMid);
@@ -177,7 +179,9 @@ public:
       s.energy.kinetic = s.kineticEnergy(s.v);
       if ((n + 1) % model.output.interval == 0 || n + 1 == steps)
         s.write(next, internal);
+      c.progress.step(n + 1, next);
     }
+    c.progress.finish();
     if (root)
       c.log << "fracsim: energy decaying: " << totalIterations << " Newton iterations in " << steps
             << " steps\n";

@@ -1,6 +1,7 @@
 #include "newmark_family.hpp"
 
 #include "fracsim/app/simulation.hpp"
+#include "fracsim/io/progress.hpp"
 #include "fracsim/solvers/nonlinear_solver.hpp"
 #include "fracsim/time/fracture_state.hpp"
 
@@ -108,6 +109,7 @@ void runNewmarkFamily(IntegratorContext& c, const NewmarkCoefficients& k,
 
   NewmarkStep step(s, k, dt);
   long totalIterations = 0;
+  c.progress.start(steps, steps * dt);
   for (int n = 0; n < steps; ++n) {
     const double next = (n + 1) * dt;
     s.externalForce(next, nextLoad);
@@ -177,7 +179,9 @@ void runNewmarkFamily(IntegratorContext& c, const NewmarkCoefficients& k,
                           (c.system.contactEnergy() - contactBefore);
     if ((n + 1) % model.output.interval == 0 || n + 1 == steps)
       s.write(next, internal);
+    c.progress.step(n + 1, next);
   }
+  c.progress.finish();
   if (root)
     c.log << "fracsim: " << scheme << ": " << totalIterations << " Newton iterations in " << steps
           << " steps\n";

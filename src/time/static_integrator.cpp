@@ -5,6 +5,7 @@
 
 #include "fracsim/app/simulation.hpp"
 #include "fracsim/io/parameters.hpp"
+#include "fracsim/io/progress.hpp"
 #include "fracsim/io/run_output.hpp"
 #include "fracsim/loads/conditions.hpp"
 #include "fracsim/parallel/link_system.hpp"
@@ -65,6 +66,7 @@ public:
       c.output.write(state);
     };
     write(0.0);
+    c.progress.start(steps, finalTime);
     for (int k = 1; k <= steps; ++k) {
       const double t = finalTime * k / steps;
       c.system.scatterOwned(prescribedValues(model.conditions, numNodes, t), prescribed);
@@ -110,7 +112,9 @@ public:
               << " s): " << report.iterations << " Newton iterations, ||r|| "
               << report.residualNorms.front() << " -> " << report.residualNorms.back() << " N\n";
       write(t);
+      c.progress.step(k, t);
     }
+    c.progress.finish();
   }
 };
 

@@ -36,8 +36,10 @@ struct Model {
 Model setUpModel(Teuchos::ParameterList deck, const std::string& deckDirectory);
 
 /// Reads, validates and runs the deck at `deckPath`; writes into the Output/Directory only when
-/// everything succeeded. Returns the process exit status. Collective over `comm`.
-int runDeck(const std::string& deckPath, MPI_Comm comm, std::ostream& log);
+/// everything succeeded. Returns the process exit status. Collective over `comm`. Rank 0 reports
+/// the steps on `progress` when it is given, rewriting one line when `inPlace` (a terminal).
+int runDeck(const std::string& deckPath, MPI_Comm comm, std::ostream& log,
+            std::ostream* progress = nullptr, bool inPlace = false);
 
 /// The fracsim command line (--xml, --print-defaults, --help); returns the exit status.
 /// MPI must be initialised.

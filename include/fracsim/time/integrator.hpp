@@ -12,6 +12,7 @@ namespace fracsim {
 struct Model;
 class FractureState;
 class LinkSystem;
+class Progress;
 class RunOutput;
 
 /// A run that could not be completed (a step whose nonlinear solve failed, ...): the message
@@ -27,7 +28,8 @@ struct IntegratorContext {
   LinkSystem& system;
   RunOutput& output;
   FractureState& fracture; ///< broken links; schemes break links through it
-  std::ostream& log;       ///< progress messages (rank 0 writes)
+  std::ostream& log;       ///< what the run does, line by line (rank 0 writes)
+  Progress& progress;      ///< steps taken, on standard error (schemes report every step)
 };
 
 /// A time-stepping scheme.
