@@ -16,6 +16,10 @@ Teuchos::ParameterList outputValidParameters() {
   declareIntArray(list, "Tracked Nodes", {},
                   "Node ids whose displacements go to tracked.csv at every output step",
                   nonNegative());
+  declareDoubleArray(list, "Tracked Points", {},
+                     "Points {x0, y0, x1, y1, ...}: the node nearest to each (its reference "
+                     "nucleus) is tracked as well, after the Tracked Nodes [m]",
+                     anyNumber());
   declareDoubleArray(list, "Snapshot Times", {}, "Times of the crack-pattern pictures [s]",
                      nonNegative(), 0, ArrayShape::Increasing);
   Teuchos::ParameterList& history = list.sublist(
@@ -35,6 +39,22 @@ OutputSettings readOutputSettings(const Teuchos::ParameterList& list, const Latt
                           {}};
   if (settings.directory.empty())
     throw InputError(path + "/Directory: must not be empty");
+  const auto points = doubleArray(list, "Tracked Points");
+  if (points.size() % 2 != 0)
+    throw InputError(path + "/Tracked Points: needs x and y for each point, got " +
+                     std::to_string(points.size()) + " numbers");
+  for (std::size_t k = 0; k < points.size() && lattice.numNodes() > 0; k += 2) {
+    int nearest = 0;
+    double best = 1e300;
+    for (int n = 0; n < lattice.numNodes(); ++n) {
+      const double dx = lattice.nucleus[n].x - points[k], dy = lattice.nucleus[n].y - points[k + 1];
+      if (dx * dx + dy * dy < best) {
+        best = dx * dx + dy * dy;
+        nearest = n;
+      }
+    }
+    settings.trackedNodes.push_back(nearest);
+  }
   for (int node : settings.trackedNodes)
     if (node >= lattice.numNodes())
       throw InputError(path + "/Tracked Nodes: node " + std::to_string(node) +
