@@ -11,6 +11,7 @@
 #include <Teuchos_XMLParameterListHelpers.hpp>
 #include <gtest/gtest.h>
 
+#include <cmath>
 #include <filesystem>
 #include <fstream>
 #include <functional>
@@ -179,6 +180,27 @@ TEST(Deck, InconsistentDecksNameThePath) {
                     d.sublist("Geometry").sublist("File").set("Nodes", std::string("missing.csv"));
                   }),
                   "cannot open geometry file '" FRACSIM_TEST_DATA "/missing.csv'");
+}
+
+TEST(Deck, TrackedPointsTrackTheNearestNodes) {
+  ParameterList deck = smallDeck();
+  deck.sublist("Output").set("Tracked Points", doubles({0.02, 0.02, 0.0, 0.0}));
+  const Model model = setUpModel(deck, FRACSIM_TEST_DATA);
+  ASSERT_EQ(model.output.trackedNodes.size(), 4u); // the two Tracked Nodes, then the points
+  const Point2 targets[2] = {{0.02, 0.02}, {0.0, 0.0}};
+  for (int k = 0; k < 2; ++k) {
+    const int chosen = model.output.trackedNodes[2 + k];
+    auto distance = [&](int n) {
+      return std::hypot(model.lattice.nucleus[n].x - targets[k].x,
+                        model.lattice.nucleus[n].y - targets[k].y);
+    };
+    for (int n = 0; n < model.lattice.numNodes(); ++n)
+      EXPECT_LE(distance(chosen), distance(n));
+  }
+  EXPECT_CONTAINS(errorAfter([](ParameterList& d) {
+                    d.sublist("Output").set("Tracked Points", doubles({0.02, 0.02, 0.01}));
+                  }),
+                  "fracsim/Output/Tracked Points: needs x and y for each point, got 3 numbers");
 }
 
 TEST(Deck, PassThroughSolverListsAreNotValidatedHere) {
