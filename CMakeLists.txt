@@ -28,6 +28,9 @@ find_package(HDF5 REQUIRED COMPONENTS C)
 if(NOT HDF5_IS_PARALLEL)
   message(FATAL_ERROR "fracsim needs parallel HDF5 (Debian: libhdf5-openmpi-dev)")
 endif()
+# Cairo draws the crack-pattern pictures (libcairo2-dev).
+find_package(PkgConfig REQUIRED)
+pkg_check_modules(CAIRO REQUIRED IMPORTED_TARGET cairo)
 find_package(GTest REQUIRED)
 
 # Trilinos' imported targets carry no include directories; add them as SYSTEM so that the

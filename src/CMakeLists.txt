@@ -14,6 +14,7 @@ add_library(fracsim_core SHARED
   io/histories.cpp
   io/input_deck.cpp
   io/output_directory.cpp
+  io/crack_picture.cpp
   io/output_settings.cpp
   io/progress.cpp
   io/parameters.cpp
@@ -46,7 +47,7 @@ target_link_libraries(fracsim_core
          trilinos_tpetra trilinos_kokkoscore MPI::MPI_CXX
   PRIVATE trilinos_nox trilinos_stratimikos trilinos_stratimikosbelos trilinos_stratimikosamesos2
           trilinos_ifpack2-adapters trilinos_muelu-adapters trilinos_thyratpetra
-  PRIVATE fracsim_warnings HDF5::HDF5)
+  PRIVATE fracsim_warnings HDF5::HDF5 PkgConfig::CAIRO)
 # CGAL stays in the tessellation unit; only it gets CGAL's flags (-frounding-math).
 set_source_files_properties(geometry/voronoi_tessellation.cpp PROPERTIES COMPILE_OPTIONS "-frounding-math")
 target_link_libraries(fracsim_core PRIVATE CGAL::CGAL)

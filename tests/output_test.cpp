@@ -7,13 +7,17 @@
 #include "fracsim/io/output_directory.hpp"
 #include "fracsim/parallel/partition.hpp"
 
+#include "test_support.hpp"
+
 #include <gtest/gtest.h>
 #include <hdf5.h>
 #include <mpi.h>
 
+#include <algorithm>
 #include <cmath>
 #include <filesystem>
 #include <fstream>
+#include <iterator>
 #include <sstream>
 
 using namespace fracsim;
@@ -245,4 +249,30 @@ TEST(OutputDirectory, CommitReplacesAndAbandonKeepsTheEarlierResults) {
   EXPECT_THROW(
       OutputDirectory("/proc/forbidden/results", "fracsim/Output/Directory", MPI_COMM_WORLD),
       std::runtime_error);
+}
+
+TEST(CrackPictures, DrawnAtTheSnapshotTimesAsPngFiles) {
+  // The small deck with two snapshots: each gives cracks_<microseconds>us.png, a PNG as wide as
+  // documented, on any number of ranks (rank 0 draws the whole lattice).
+  const auto dir = fracsim::testing::scratch("output", "pictures");
+  std::ifstream in(std::string(FRACSIM_TEST_DATA) + "/small_deck.xml");
+  std::string deck((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+  const std::string tracked =
+      R"xml(<Parameter name="Tracked Nodes" type="Array(int)" value="{1, 12}"/>)xml";
+  ASSERT_NE(deck.find(tracked), std::string::npos);
+  deck.replace(deck.find(tracked), tracked.size(),
+               tracked +
+                   R"xml(<Parameter name="Snapshot Times" type="Array(double)" value="{5.0e-6, 1.0e-5}"/>
+    <Parameter name="Picture Magnification" type="double" value="50.0"/>)xml");
+  ASSERT_EQ(fracsim::testing::runDeckChecked(dir, deck), 0);
+  for (const char* name : {"cracks_5us.png", "cracks_10us.png"}) {
+    std::ifstream png(dir / "results" / "small" / name, std::ios::binary);
+    ASSERT_TRUE(png) << name;
+    unsigned char header[24] = {};
+    png.read(reinterpret_cast<char*>(header), sizeof header);
+    const unsigned char signature[8] = {0x89, 'P', 'N', 'G', '\r', '\n', 0x1a, '\n'};
+    EXPECT_TRUE(std::equal(signature, signature + 8, header)) << name;
+    const unsigned width = (header[16] << 24) | (header[17] << 16) | (header[18] << 8) | header[19];
+    EXPECT_EQ(width, 1600u) << name;
+  }
 }

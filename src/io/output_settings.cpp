@@ -20,8 +20,12 @@ Teuchos::ParameterList outputValidParameters() {
                      "Points {x0, y0, x1, y1, ...}: the node nearest to each (its reference "
                      "nucleus) is tracked as well, after the Tracked Nodes [m]",
                      anyNumber());
-  declareDoubleArray(list, "Snapshot Times", {}, "Times of the crack-pattern pictures [s]",
+  declareDoubleArray(list, "Snapshot Times", {},
+                     "Times of the crack-pattern pictures cracks_<time in microseconds>us.png, "
+                     "drawn at the first output step at or after each [s]",
                      nonNegative(), 0, ArrayShape::Increasing);
+  declareDouble(list, "Picture Magnification", 1.0,
+                "How many times larger the pictures draw displacements and rotations", positive());
   Teuchos::ParameterList& history = list.sublist(
       "Force Displacement", false,
       "force_displacement.csv: time, the mean u, v, psi of the selected nodes and the sum of "
@@ -36,7 +40,8 @@ OutputSettings readOutputSettings(const Teuchos::ParameterList& list, const Latt
                           list.get<int>("Interval"),
                           intArray(list, "Tracked Nodes"),
                           doubleArray(list, "Snapshot Times"),
-                          {}};
+                          {},
+                          list.get<double>("Picture Magnification")};
   if (settings.directory.empty())
     throw InputError(path + "/Directory: must not be empty");
   const auto points = doubleArray(list, "Tracked Points");

@@ -1,9 +1,11 @@
 #include "fracsim/io/run_output.hpp"
 
 #include "fracsim/app/simulation.hpp"
+#include "fracsim/io/crack_picture.hpp"
 #include "fracsim/io/output_directory.hpp"
 
 #include <algorithm>
+#include <cstdio>
 
 namespace fracsim {
 
@@ -30,6 +32,8 @@ struct RunOutput::Impl {
   TrackedHistory tracked;
   std::unique_ptr<CsvFile> forceDisplacement;
   std::string linksPath;
+  const OutputDirectory& outputDirectory;
+  std::size_t nextSnapshot = 0; ///< the first Snapshot Time not drawn yet
 
   Impl(const Model& m, const OutputDirectory& directory, const std::vector<int>& nodes,
        const std::vector<int>& links, MPI_Comm c, int r)
@@ -39,7 +43,8 @@ struct RunOutput::Impl {
         fields(c, directory.file("fields.h5"), directory.file("fields.xdmf"), m.lattice, nodes,
                links),
         energy(directory.file("energy.csv"), r == 0),
-        tracked(directory.file("tracked.csv"), r == 0), linksPath(directory.file("links.csv")) {
+        tracked(directory.file("tracked.csv"), r == 0), linksPath(directory.file("links.csv")),
+        outputDirectory(directory) {
     for (int k = 0; k < m.lattice.numLinks(); ++k) {
       ++degree[m.lattice.linkNode1[k]];
       ++degree[m.lattice.linkNode2[k]];
@@ -110,6 +115,33 @@ void RunOutput::write(const StepState& state) {
   for (std::size_t t = 0; t < trackedNodes.size(); ++t)
     s.tracked.write(state.time, trackedNodes[t], values[3 * t], values[3 * t + 1],
                     values[3 * t + 2]);
+
+  // Crack pictures at the first output step at or after each Snapshot Time (lattices with
+  // polygons only); rank 0 draws the whole lattice.
+  const auto& snapshots = s.model.output.snapshotTimes;
+  if (s.nextSnapshot < snapshots.size() && state.time >= snapshots[s.nextSnapshot] * (1.0 - 1e-9) &&
+      lattice.hasPolygons()) {
+    std::vector<int> all(static_cast<std::size_t>(lattice.numNodes()));
+    for (int c = 0; c < lattice.numNodes(); ++c)
+      all[c] = c;
+    const auto displacement = s.collect(state.displacement, all, true);
+    const std::vector<char> intact(static_cast<std::size_t>(lattice.numLinks()), 0);
+    while (s.nextSnapshot < snapshots.size() &&
+           state.time >= snapshots[s.nextSnapshot] * (1.0 - 1e-9)) {
+      if (s.rank == 0) {
+        CrackPicture picture;
+        picture.lattice = &lattice;
+        picture.displacement = &displacement;
+        picture.linkBroken = state.linkBroken ? state.linkBroken : &intact;
+        picture.time = state.time;
+        picture.magnification = s.model.output.pictureMagnification;
+        char name[64];
+        std::snprintf(name, sizeof name, "cracks_%gus.png", snapshots[s.nextSnapshot] * 1e6);
+        writeCrackPicture(picture, s.outputDirectory.file(name));
+      }
+      ++s.nextSnapshot;
+    }
+  }
 
   if (s.forceDisplacement) {
     const auto& nodes = s.model.output.forceDisplacementNodes;

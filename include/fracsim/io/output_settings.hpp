@@ -17,6 +17,7 @@ struct OutputSettings {
   std::vector<int> trackedNodes;     ///< node ids written to tracked.csv
   std::vector<double> snapshotTimes; ///< times of crack-pattern pictures [s]
   std::vector<int> forceDisplacementNodes; ///< the region of force_displacement.csv (empty: none)
+  double pictureMagnification = 1.0;       ///< displacement scale of the crack pictures
 };
 
 /// The valid Output list.

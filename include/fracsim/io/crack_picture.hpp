@@ -1,0 +1,26 @@
+#pragma once
+// Crack-pattern pictures (PNG, drawn with Cairo): the cells as polygons in their current
+// positions, shaded by damage, the broken links as cracks across their facets, a scale bar and
+// the time. Written by rank 0 at the deck's Snapshot Times. Plain data in, no Trilinos.
+
+#include "fracsim/geometry/lattice.hpp"
+
+#include <string>
+#include <vector>
+
+namespace fracsim {
+
+/// What a crack picture shows.
+struct CrackPicture {
+  const Lattice* lattice = nullptr;
+  const std::vector<double>* displacement = nullptr; ///< u, v, psi per global node
+  const std::vector<char>* linkBroken = nullptr;     ///< per global link
+  double time = 0.0;                                 ///< [s]
+  double magnification = 1.0; ///< displacements and rotations drawn this many times larger
+  int width = 1600;           ///< image width in pixels (the height follows the lattice)
+};
+
+/// Draws `picture` into the PNG file `path`; throws std::runtime_error when Cairo cannot write.
+void writeCrackPicture(const CrackPicture& picture, const std::string& path);
+
+} // namespace fracsim
