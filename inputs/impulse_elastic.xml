@@ -15,10 +15,9 @@
   Outputs: the displacements of the particle nearest the middle of the top face (tracked.csv,
   the paper's figure 6) and the energies (energy.csv, figure 7).
   Expected: the scheme dissipates the vibration (measured: 49 % of the
-  5.2 mJ released is booked as numerical dissipation by 4 ms). A bar of this height, fixed at one
-  end, has its first mode at c / 4L = 8.8 kHz (omega dt = 0.055), where alpha1 = alpha2 = 0.05
-  still damps: how much of that is
-  the high frequencies the paper wants gone and how much the low mode it wants kept is what the
+  5.2 mJ released is booked as numerical dissipation by 4 ms). The top particle oscillates at
+  8.06 kHz after the release (omega dt = 0.051), where alpha1 = alpha2 = 0.05 still damps: how
+  much of that is the high frequencies the paper wants gone and how much the low mode it wants kept is what the
   scheme comparison of issue 6 has to measure. The impulse_elastic*.xml decks differ only in their Time Integrator.
 -->
 <ParameterList name="fracsim">

@@ -63,3 +63,15 @@ if(PVPYTHON AND XVFB_RUN)
                    ${CMAKE_CURRENT_BINARY_DIR}/two_ranks/np2/results/small/fields.xdmf 200 546)
   set_tests_properties(paraview_opens_fields PROPERTIES DEPENDS cli_two_ranks)
 endif()
+
+# scripts/plot-results needs Debian's python3 with matplotlib; where it is there, check it.
+execute_process(COMMAND /usr/bin/python3 -c "import matplotlib" RESULT_VARIABLE no_matplotlib
+                OUTPUT_QUIET ERROR_QUIET)
+if(no_matplotlib EQUAL 0)
+  add_test(NAME cli_plots
+           COMMAND ${CMAKE_COMMAND} -DSCRIPT=${PROJECT_SOURCE_DIR}/scripts/plot-results
+                   -DRUN=${CMAKE_CURRENT_BINARY_DIR}/two_ranks/np1/results/small
+                   -DOUT=${CMAKE_CURRENT_BINARY_DIR}/two_ranks/comparison.png
+                   -P ${CMAKE_CURRENT_SOURCE_DIR}/cli_plots.cmake)
+  set_tests_properties(cli_plots PROPERTIES DEPENDS cli_two_ranks)
+endif()
