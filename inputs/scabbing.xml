@@ -3,17 +3,23 @@
 
   What it models: a plain-concrete beam, 0.4 m long, 0.1 m deep and 0.1 m thick, simply supported
   at its two bottom corners (three-point-bending supports), hit at the middle of its upper face by
-  a short impulse: a force of 1e5 N rising in 10 microseconds and falling to zero in 10 more. The
-  compressive wave reflects at the free bottom face as tension and spalls it ("scabbing"): cells
-  fall off the bottom face with large displacements and rotations.
+  a short impulse: a force of 3e4 N on 20 mm of the face (15 MPa) rising in 5 microseconds and
+  falling to zero in 5 more. The compressive wave (35 mm long at c = 3.5 km/s) reflects at the
+  free bottom face as tension, which exceeds the tensile strength (3 MPa) about half a pulse
+  length above that face and spalls it ("scabbing"): cells fall off the bottom face with large
+  displacements and rotations.
 
   Lattice: random Voronoi cells of mean size 2 mm (10 000 cells), seed 1.
   Material: E = 30 GPa, G = 12.5 GPa, rho = 2400 kg/m^3; tensile failure strain 1e-4 (std dev
   2e-5), rotation threshold 1e-3 rad (std dev 2e-4).
   Scheme: central difference (explicit), dt = 1e-7 s, to 1000 microseconds; crack snapshots at
   350, 500 and 1000 microseconds.
-  Expected: a crack pattern that starts under the impact and at the bottom face, with scabbed
-  cells moving away from the bottom face in the last two snapshots.
+  Expected (measured, 10 000 cells, seed 1): the cells under the impact are crushed, a spall crack
+  runs parallel to the bottom face about 10 mm above it under the load, and a vertical crack joins
+  the two; about 2 700 of the 29 522 links break. By 1000 microseconds the scabbed cells move
+  away from the bottom face at up to 1.2 m/s, by up to 1 mm, rotating by up to 0.1 rad; the
+  pictures draw displacements ten times larger (Picture Magnification) so that they show.
+  A stronger or longer pulse crushes the beam; a pulse of 1e4 N cracks only corners.
 -->
 <ParameterList name="fracsim">
   <ParameterList name="Geometry">
@@ -54,10 +60,10 @@
   <ParameterList name="Loads">
     <ParameterList name="impulse">
       <Parameter name="Region" type="Array(double)" value="{0.19, 0.098, 0.21, 0.1}"/>
-      <Parameter name="Total Force" type="Array(double)" value="{0.0, -1.0e5, 0.0}"/>
+      <Parameter name="Total Force" type="Array(double)" value="{0.0, -3.0e4, 0.0}"/>
       <ParameterList name="Time Function">
         <Parameter name="Type" type="string" value="Table"/>
-        <Parameter name="Times" type="Array(double)" value="{0.0, 1.0e-5, 2.0e-5}"/>
+        <Parameter name="Times" type="Array(double)" value="{0.0, 5.0e-6, 1.0e-5}"/>
         <Parameter name="Values" type="Array(double)" value="{0.0, 1.0, 0.0}"/>
       </ParameterList>
     </ParameterList>
@@ -72,5 +78,6 @@
     <Parameter name="Interval" type="int" value="100"/>
     <Parameter name="Tracked Nodes" type="Array(int)" value="{0}"/>
     <Parameter name="Snapshot Times" type="Array(double)" value="{3.5e-4, 5.0e-4, 1.0e-3}"/>
+    <Parameter name="Picture Magnification" type="double" value="10.0"/>
   </ParameterList>
 </ParameterList>
