@@ -11,14 +11,18 @@
   Lattice: random Voronoi cells of mean size 5 mm (about 400 cells), seed 1.
   Material: E = 30 GPa, G = 12.5 GPa, rho = 2400 kg/m^3; failure strain 1e-4 (std dev 2e-5),
   rotation threshold 1e-3 rad (std dev 2e-4): fracture stays on, and nothing breaks.
-  Scheme: the energy-decaying scheme with alpha1 = alpha2 = 0.05 and dt = 1e-6 s, the paper's choice; to 4 ms.
+  Scheme: the energy-decaying scheme with alpha1 = alpha2 = 0.05 and dt = 1e-6 s, the paper's
+  choice; to 4 ms.
   Outputs: the displacements of the particle nearest the middle of the top face (tracked.csv,
   the paper's figure 6) and the energies (energy.csv, figure 7).
-  Expected: the scheme dissipates the vibration (measured: 49 % of the
-  5.2 mJ released is booked as numerical dissipation by 4 ms). The top particle oscillates at
-  8.06 kHz after the release (omega dt = 0.051), where alpha1 = alpha2 = 0.05 still damps: how
-  much of that is the high frequencies the paper wants gone and how much the low mode it wants kept is what the
-  scheme comparison of issue 6 has to measure. The impulse_elastic*.xml decks differ only in their Time Integrator.
+  Expected (measured): after the release the top particle oscillates vertically at 8.1 kHz
+  (omega dt = 0.051). Energy Decaying damps the high frequencies within fewer than ten of its
+  periods: the r.m.s. vertical velocity above 50 kHz falls from 3.2e-3 m/s in the first period
+  to 1.0e-4 m/s in the sixth, while under Newmark it stays near 8e-3 m/s. The price: 49 % of
+  the 5.2 mJ released is booked as numerical dissipation by 4 ms, and the low mode loses about
+  1.7 % of its amplitude per period. `scripts/plot-results ... --release=2.01e-3` draws and
+  prints this comparison (README, Plots). The impulse_elastic*.xml decks differ only in their
+  Time Integrator.
 -->
 <ParameterList name="fracsim">
   <ParameterList name="Geometry">
@@ -76,6 +80,7 @@
   <ParameterList name="Output">
     <Parameter name="Directory" type="string" value="results/impulse_elastic"/>
     <Parameter name="Interval" type="int" value="10"/>
+    <Parameter name="Tracked Interval" type="int" value="1"/>
     <Parameter name="Tracked Points" type="Array(double)" value="{0.05, 0.1}"/>
   </ParameterList>
 </ParameterList>

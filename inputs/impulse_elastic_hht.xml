@@ -14,8 +14,10 @@
   Scheme: HHT-alpha with alpha = -0.1, dt = 1e-6 s; to 4 ms.
   Outputs: the displacements of the particle nearest the middle of the top face (tracked.csv,
   the paper's figure 6) and the energies (energy.csv, figure 7).
-  Expected: the high frequencies are damped, the low one much less (measured: 3.6 % of the 5.2 mJ
-  released dissipated by 4 ms). The impulse_elastic*.xml decks differ only in their Time Integrator.
+  Expected: only the highest frequencies (omega dt near 1 and above) are damped quickly: the
+  r.m.s. vertical velocity of the top particle above 50 kHz ends 30 to 45 % below Newmark's,
+  and 3.6 % of the 5.2 mJ released is dissipated by 4 ms. The impulse_elastic*.xml decks
+  differ only in their Time Integrator.
 -->
 <ParameterList name="fracsim">
   <ParameterList name="Geometry">
@@ -72,6 +74,7 @@
   <ParameterList name="Output">
     <Parameter name="Directory" type="string" value="results/impulse_elastic_hht"/>
     <Parameter name="Interval" type="int" value="10"/>
+    <Parameter name="Tracked Interval" type="int" value="1"/>
     <Parameter name="Tracked Points" type="Array(double)" value="{0.05, 0.1}"/>
   </ParameterList>
 </ParameterList>

@@ -13,6 +13,12 @@ foreach(png "${RUN}/energy.png" "${RUN}/tracked.png" "${OUT}")
     message(FATAL_ERROR "${png} is not a PNG (${header})")
   endif()
 endforeach()
+# --release measures what is left above the high-pass frequency after a time, per period.
+execute_process(COMMAND "${SCRIPT}" "${RUN}" "--compare=${OUT}" "--release=0" "--high-pass=1e6"
+                RESULT_VARIABLE status OUTPUT_VARIABLE out ERROR_VARIABLE err)
+if(NOT status EQUAL 0 OR NOT out MATCHES "low frequency [0-9]+ Hz; r.m.s. vertical velocity above 1000000 Hz per period")
+  message(FATAL_ERROR "plot-results --release: exit ${status}\n${out}${err}")
+endif()
 execute_process(COMMAND "${SCRIPT}" "${RUN}/no-such-folder" RESULT_VARIABLE status
                 ERROR_VARIABLE err)
 if(status EQUAL 0 OR NOT err MATCHES "has no energy.csv")

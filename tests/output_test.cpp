@@ -260,9 +260,10 @@ TEST(CrackPictures, DrawnAtTheSnapshotTimesAsPngFiles) {
   const std::string tracked =
       R"xml(<Parameter name="Tracked Nodes" type="Array(int)" value="{1, 12}"/>)xml";
   ASSERT_NE(deck.find(tracked), std::string::npos);
-  deck.replace(deck.find(tracked), tracked.size(),
-               tracked +
-                   R"xml(<Parameter name="Snapshot Times" type="Array(double)" value="{5.0e-6, 1.0e-5}"/>
+  deck.replace(
+      deck.find(tracked), tracked.size(),
+      tracked +
+          R"xml(<Parameter name="Snapshot Times" type="Array(double)" value="{5.0e-6, 1.0e-5}"/>
     <Parameter name="Picture Magnification" type="double" value="50.0"/>)xml");
   ASSERT_EQ(fracsim::testing::runDeckChecked(dir, deck), 0);
   for (const char* name : {"cracks_5us.png", "cracks_10us.png"}) {
@@ -275,4 +276,38 @@ TEST(CrackPictures, DrawnAtTheSnapshotTimesAsPngFiles) {
     const unsigned width = (header[16] << 24) | (header[17] << 16) | (header[18] << 8) | header[19];
     EXPECT_EQ(width, 1600u) << name;
   }
+}
+
+TEST(TrackedHistory, RowsAtTheTrackedIntervalFieldsAtTheInterval) {
+  // The small deck (100 central-difference steps, Interval 10) with Tracked Interval 3: tracked
+  // rows at steps 0, 3, ..., 99 and the last one, energy rows still every 10 steps, and the rows
+  // of the steps both runs write are the same numbers as without Tracked Interval.
+  std::ifstream in(std::string(FRACSIM_TEST_DATA) + "/small_deck.xml");
+  const std::string plain((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+  const std::string tracked =
+      R"xml(<Parameter name="Tracked Nodes" type="Array(int)" value="{1, 12}"/>)xml";
+  ASSERT_NE(plain.find(tracked), std::string::npos);
+  std::string fine = plain;
+  fine.replace(fine.find(tracked), tracked.size(),
+               tracked + R"xml(<Parameter name="Tracked Interval" type="int" value="3"/>)xml");
+  const auto coarseDir = fracsim::testing::scratch("output", "tracked_coarse");
+  const auto fineDir = fracsim::testing::scratch("output", "tracked_fine");
+  ASSERT_EQ(fracsim::testing::runDeckChecked(coarseDir, plain), 0);
+  ASSERT_EQ(fracsim::testing::runDeckChecked(fineDir, fine), 0);
+  const auto coarse = fracsim::testing::readCsv(coarseDir / "results" / "small" / "tracked.csv");
+  const auto rows = fracsim::testing::readCsv(fineDir / "results" / "small" / "tracked.csv");
+  const auto energy = fracsim::testing::readCsv(fineDir / "results" / "small" / "energy.csv");
+  EXPECT_EQ(energy.size(), 11u);
+  ASSERT_EQ(rows.size(), 2u * (34 + 1)); // steps 0, 3, ..., 99 and 100, two nodes each
+  EXPECT_NEAR(rows[2][0], 3.0e-7, 1e-15);
+  EXPECT_NEAR(rows.back()[0], 1.0e-5, 1e-15);
+  int common = 0;
+  for (const auto& row : coarse)
+    for (const auto& other : rows)
+      if (std::abs(row[0] - other[0]) < 1e-12 && row[1] == other[1]) {
+        ++common;
+        for (int column = 2; column < 5; ++column)
+          EXPECT_EQ(row[column], other[column]) << "t = " << row[0];
+      }
+  EXPECT_EQ(common, 2 * 5); // steps 0, 30, 60, 90 and 100
 }

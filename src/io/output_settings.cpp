@@ -13,6 +13,10 @@ Teuchos::ParameterList outputValidParameters() {
            "sibling folder DIRECTORY.running and replaces DIRECTORY by it only when it succeeds");
   declareInt(list, "Interval", 100, "Steps between two field outputs (and energy/tracked rows)",
              closed(1, 2.0e9));
+  declareInt(list, "Tracked Interval", 0,
+             "Steps between two tracked.csv rows in dynamic runs (0: the Interval); a small one "
+             "samples the tracked nodes finely without the cost of field outputs",
+             closed(0, 2.0e9));
   declareIntArray(list, "Tracked Nodes", {},
                   "Node ids whose displacements go to tracked.csv at every output step",
                   nonNegative());
@@ -36,8 +40,11 @@ Teuchos::ParameterList outputValidParameters() {
 
 OutputSettings readOutputSettings(const Teuchos::ParameterList& list, const Lattice& lattice,
                                   const std::string& path) {
+  const int interval = list.get<int>("Interval");
+  const int trackedInterval = list.get<int>("Tracked Interval");
   OutputSettings settings{list.get<std::string>("Directory"),
-                          list.get<int>("Interval"),
+                          interval,
+                          trackedInterval > 0 ? trackedInterval : interval,
                           intArray(list, "Tracked Nodes"),
                           doubleArray(list, "Snapshot Times"),
                           {},

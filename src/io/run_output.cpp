@@ -85,6 +85,15 @@ RunOutput::~RunOutput() = default;
 
 void RunOutput::write(const StepState& state) {
   Impl& s = *impl_;
+  if (state.tracked) {
+    const auto& trackedNodes = s.model.output.trackedNodes;
+    const auto values = s.collect(state.displacement, trackedNodes, true);
+    for (std::size_t t = 0; t < trackedNodes.size(); ++t)
+      s.tracked.write(state.time, trackedNodes[t], values[3 * t], values[3 * t + 1],
+                      values[3 * t + 2]);
+  }
+  if (!state.fields)
+    return;
   const Lattice& lattice = s.model.lattice;
   const std::size_t n = s.ownedNodes.size();
   FieldStep step;
@@ -109,12 +118,6 @@ void RunOutput::write(const StepState& state) {
   }
   s.fields.write(step);
   s.energy.write(state.time, state.energy);
-
-  const auto& trackedNodes = s.model.output.trackedNodes;
-  const auto values = s.collect(state.displacement, trackedNodes, true);
-  for (std::size_t t = 0; t < trackedNodes.size(); ++t)
-    s.tracked.write(state.time, trackedNodes[t], values[3 * t], values[3 * t + 1],
-                    values[3 * t + 2]);
 
   // Crack pictures at the first output step at or after each Snapshot Time (lattices with
   // polygons only); rank 0 draws the whole lattice.

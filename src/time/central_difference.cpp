@@ -70,7 +70,6 @@ public:
         nextExternal(map), previousHalf(map), reaction(map), nextReaction(map), increment(map),
         accelerationNext(map), meanExternal(map), meanReaction(map), prescribedAhead(map),
         momentum(map);
-    const int interval = c.model.output.interval;
 
     s.energy.stored = c.system.internalForce(s.d, internal);
     c.system.commitContact();
@@ -84,7 +83,7 @@ public:
     };
     acceleration(external, internal, damping, s.a);
     halfVelocity.update(1.0, s.v, 0.5 * dt, s.a, 0.0);
-    s.write(0.0, internal);
+    s.write(0, steps, 0.0, internal);
 
     c.progress.start(steps, steps * dt);
     for (int n = 0; n < steps; ++n) {
@@ -155,8 +154,7 @@ public:
       reaction.update(1.0, nextReaction, 0.0);
       external.update(1.0, nextExternal, 0.0);
 
-      const bool output = (n + 1) % interval == 0 || n + 1 == steps;
-      if (output) {
+      if (s.isFieldStep(n + 1, steps)) {
         // Velocity at t_{n+1} as the mean of the half steps around it.
         s.v.update(0.5, previousHalf, 0.5, halfVelocity, 0.0);
         s.a.update(1.0, accelerationNext, 0.0);
@@ -164,8 +162,8 @@ public:
         // linear lattice is conserved exactly (the mean velocity's is off by (omega dt / 2)^2).
         momentum.elementWiseMultiply(1.0, s.mass, previousHalf, 0.0);
         s.energy.kinetic = 0.5 * momentum.dot(halfVelocity);
-        s.write(next, internal);
       }
+      s.write(n + 1, steps, next, internal);
       if (!std::isfinite(s.energy.stored))
         throw SolutionError("Central Difference: the solution became infinite or NaN at step " +
                             std::to_string(n + 1) + " (t = " + std::to_string(next) + " s)");

@@ -94,9 +94,17 @@ void DynamicState::dampingForce(const Vector& velocity, Vector& force) const {
     view(row, 0) = 0.0;
 }
 
-void DynamicState::write(double t, const Vector& internalForce) const {
-  const auto displacement = hostCopy(d), velocity = hostCopy(v), force = hostCopy(internalForce);
+bool DynamicState::isFieldStep(int step, int steps) const {
+  return step % context.model.output.interval == 0 || step == steps;
+}
+
+void DynamicState::write(int step, int steps, double t, const Vector& internalForce) const {
   StepState state;
+  state.fields = isFieldStep(step, steps);
+  state.tracked = step % context.model.output.trackedInterval == 0 || step == steps;
+  if (!state.fields && !state.tracked)
+    return;
+  const auto displacement = hostCopy(d), velocity = hostCopy(v), force = hostCopy(internalForce);
   state.time = t;
   state.displacement = &displacement;
   state.velocity = &velocity;

@@ -119,7 +119,7 @@ public:
         damping(map), vMid(map), falg(map);
     s.energy.stored = c.system.internalForce(s.d, internal);
     c.system.commitContact();
-    s.write(0.0, internal);
+    s.write(0, steps, 0.0, internal);
     if (root)
       c.log << "fracsim: energy decaying (" << list.get<std::string>("Internal Force")
             << ", alpha1 " << alpha1 << ", alpha2 " << alpha2 << "), " << steps << " steps of "
@@ -177,8 +177,7 @@ public:
       s.v.update(1.0, dv, 1.0);
       s.energy.stored = c.system.internalForce(s.d, internal);
       s.energy.kinetic = s.kineticEnergy(s.v);
-      if ((n + 1) % model.output.interval == 0 || n + 1 == steps)
-        s.write(next, internal);
+      s.write(n + 1, steps, next, internal);
       c.progress.step(n + 1, next);
     }
     c.progress.finish();

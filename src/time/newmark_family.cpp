@@ -102,7 +102,7 @@ void runNewmarkFamily(IntegratorContext& c, const NewmarkCoefficients& k,
   s.a.update(1.0, load, -1.0, internal, 0.0);
   s.a.update(-1.0, damping, 1.0);
   s.a.elementWiseMultiply(1.0, s.inverseMass, s.a, 0.0);
-  s.write(0.0, internal);
+  s.write(0, steps, 0.0, internal);
   if (root)
     c.log << "fracsim: " << scheme << " (alpha " << k.alpha << ", beta " << k.beta << ", gamma "
           << k.gamma << "), " << steps << " steps of " << dt << " s\n";
@@ -177,8 +177,7 @@ void runNewmarkFamily(IntegratorContext& c, const NewmarkCoefficients& k,
     s.energy.numerical += external + supports - dissipated - (s.energy.kinetic - kineticBefore) -
                           (s.energy.stored - storedBefore) -
                           (c.system.contactEnergy() - contactBefore);
-    if ((n + 1) % model.output.interval == 0 || n + 1 == steps)
-      s.write(next, internal);
+    s.write(n + 1, steps, next, internal);
     c.progress.step(n + 1, next);
   }
   c.progress.finish();

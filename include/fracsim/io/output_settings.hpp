@@ -12,10 +12,11 @@ namespace fracsim {
 
 /// What a run writes and when.
 struct OutputSettings {
-  std::string directory;             ///< results folder, relative to the working directory
-  int interval = 100;                ///< steps between field outputs
-  std::vector<int> trackedNodes;     ///< node ids written to tracked.csv
-  std::vector<double> snapshotTimes; ///< times of crack-pattern pictures [s]
+  std::string directory;                   ///< results folder, relative to the working directory
+  int interval = 100;                      ///< steps between field outputs
+  int trackedInterval = 100;               ///< steps between tracked.csv rows in dynamic runs
+  std::vector<int> trackedNodes;           ///< node ids written to tracked.csv
+  std::vector<double> snapshotTimes;       ///< times of crack-pattern pictures [s]
   std::vector<int> forceDisplacementNodes; ///< the region of force_displacement.csv (empty: none)
   double pictureMagnification = 1.0;       ///< displacement scale of the crack pictures
 };

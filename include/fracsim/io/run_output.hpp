@@ -24,6 +24,8 @@ struct StepState {
   const std::vector<double>* internalForce = nullptr; ///< F_int [N, N, N m]; nullptr: zero
   const std::vector<char>* linkBroken = nullptr;      ///< per global link; nullptr: all intact
   EnergyTerms energy;
+  bool fields = true;  ///< a field step: fields.h5, energy.csv, force_displacement.csv, pictures
+  bool tracked = true; ///< a tracked step: tracked.csv rows
 };
 
 /// The output files of one run in its staging directory.
@@ -35,8 +37,8 @@ public:
   RunOutput(const RunOutput&) = delete;
   RunOutput& operator=(const RunOutput&) = delete;
 
-  /// Appends one output step to fields.h5/.xdmf, energy.csv, tracked.csv and, when the deck
-  /// asks for it, force_displacement.csv.
+  /// Appends one output step to fields.h5/.xdmf, energy.csv and, when the deck asks for it,
+  /// force_displacement.csv (a field step), and to tracked.csv (a tracked step).
   void write(const StepState& state);
 
   /// Writes links.csv: which links broke and when (break times per global link, ignored for

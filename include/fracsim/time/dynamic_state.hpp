@@ -45,8 +45,12 @@ public:
   void dampingForce(const Vector& velocity, Vector& force) const;
   /// Whether Rayleigh damping is on.
   bool damped() const { return rayleighMass != 0.0 || rayleighStiffness != 0.0; }
-  /// Writes an output step at time t with the current d, v, internal force and energy terms.
-  void write(double t, const Vector& internalForce) const;
+  /// Whether step `step` of `steps` (0: the initial state) writes fields and energies.
+  bool isFieldStep(int step, int steps) const;
+  /// Writes what step `step` of `steps` at time t outputs (fields and energies at the field
+  /// steps, tracked rows at the tracked steps) from the current d, v, internal force and
+  /// energy terms; nothing on other steps.
+  void write(int step, int steps, double t, const Vector& internalForce) const;
 
   /// 2 / omega_max for the lumped mass and K0, with omega_max^2 bounded from above by the
   /// Gershgorin bound of M^-1/2 K0 M^-1/2 over the free dofs (a guaranteed bound, exact for one
