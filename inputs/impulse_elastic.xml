@@ -20,7 +20,7 @@
   periods: the r.m.s. vertical velocity above 50 kHz falls from 3.2e-3 m/s in the first period
   to 1.0e-4 m/s in the sixth, while under Newmark it stays near 8e-3 m/s. The price: 49 % of
   the 5.2 mJ released is booked as numerical dissipation by 4 ms, and the low mode loses about
-  1.7 % of its amplitude per period. `scripts/plot-results ... --release=2.01e-3` draws and
+  1.7 % of its amplitude per period. scripts/plot-results with its release option draws and
   prints this comparison (README, Plots). The impulse_elastic*.xml decks differ only in their
   Time Integrator.
 -->
