@@ -19,6 +19,7 @@ add_library(fracsim_core SHARED
   io/progress.cpp
   io/parameters.cpp
   io/run_output.cpp
+  io/run_times.cpp
   loads/conditions.cpp
   loads/region.cpp
   loads/time_function.cpp

@@ -16,9 +16,19 @@ execute_process(COMMAND "${FRACSIM}" "--xml=${DECK}" --quiet WORKING_DIRECTORY "
 if(NOT status EQUAL 0 OR NOT quietErr STREQUAL "")
   message(FATAL_ERROR "--quiet: exit ${status}, standard error:\n${quietErr}")
 endif()
-# The lattice's build time is the only line that may differ.
-string(REGEX REPLACE "built in [0-9.e+-]+ s" "" out "${out}")
-string(REGEX REPLACE "built in [0-9.e+-]+ s" "" quietOut "${quietOut}")
+# The run-time summary ends standard output, with every part and the throughput, quiet or not.
+foreach(text "${out}" "${quietOut}")
+  if(NOT text MATCHES "fracsim: wall time [0-9.e+-]+ s: set-up [0-9.e+-]+ s \\([0-9]+ %\\), forces [^\n]*, solve [^\n]*, fracture [^\n]*, contact [^\n]*, output [^\n]*, other [0-9.e+-]+ s \\([0-9]+ %\\)\n"
+     OR NOT text MATCHES "fracsim: [0-9.e+-]+ link-steps per second per rank \\(546 links, 100 steps, 1 rank\\)\n$")
+    message(FATAL_ERROR "no run-time summary at the end of standard output:\n${text}")
+  endif()
+endforeach()
+# The lattice's build time and the run-time summary are the only lines that may differ.
+foreach(variable out quietOut)
+  string(REGEX REPLACE "built in [0-9.e+-]+ s" "" ${variable} "${${variable}}")
+  string(REGEX REPLACE "fracsim: wall time [^\n]*\n" "" ${variable} "${${variable}}")
+  string(REGEX REPLACE "fracsim: [0-9.e+-]+ link-steps per second[^\n]*\n" "" ${variable} "${${variable}}")
+endforeach()
 if(NOT quietOut STREQUAL out)
   message(FATAL_ERROR "--quiet changed standard output:\n${quietOut}\nversus\n${out}")
 endif()

@@ -5,6 +5,7 @@
 #include "fracsim/io/field_writer.hpp"
 #include "fracsim/io/histories.hpp"
 #include "fracsim/io/output_directory.hpp"
+#include "fracsim/io/run_times.hpp"
 #include "fracsim/parallel/partition.hpp"
 
 #include "test_support.hpp"
@@ -14,11 +15,13 @@
 #include <mpi.h>
 
 #include <algorithm>
+#include <chrono>
 #include <cmath>
 #include <filesystem>
 #include <fstream>
 #include <iterator>
 #include <sstream>
+#include <thread>
 
 using namespace fracsim;
 namespace fs = std::filesystem;
@@ -310,4 +313,29 @@ TEST(TrackedHistory, RowsAtTheTrackedIntervalFieldsAtTheInterval) {
           EXPECT_EQ(row[column], other[column]) << "t = " << row[0];
       }
   EXPECT_EQ(common, 2 * 5); // steps 0, 30, 60, 90 and 100
+}
+
+TEST(RunTimes, NestedPartsAreExclusiveAndAddUpToTheWallTime) {
+  // Contact started inside forces pauses forces: each gets only its own time, and the parts
+  // with Other add up to the elapsed time.
+  RunTimes times;
+  {
+    TimedScope forces(&times, RunTimes::Forces);
+    std::this_thread::sleep_for(std::chrono::milliseconds(20));
+    {
+      TimedScope contact(&times, RunTimes::Contact);
+      std::this_thread::sleep_for(std::chrono::milliseconds(30));
+    }
+  }
+  TimedScope none(nullptr, RunTimes::Solve); // no RunTimes: nothing to charge
+  const double elapsed = times.elapsed();
+  EXPECT_GE(times.seconds(RunTimes::Forces), 0.020);
+  EXPECT_GE(times.seconds(RunTimes::Contact), 0.030);
+  EXPECT_LE(times.seconds(RunTimes::Forces), elapsed - times.seconds(RunTimes::Contact));
+  EXPECT_EQ(times.seconds(RunTimes::Solve), 0.0);
+  double sum = 0.0;
+  for (int p = 0; p < RunTimes::PartCount; ++p)
+    sum += times.seconds(static_cast<RunTimes::Part>(p));
+  EXPECT_NEAR(sum, times.elapsed(), 1e-3);
+  EXPECT_STREQ(RunTimes::name(RunTimes::SetUp), "set-up");
 }

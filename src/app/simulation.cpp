@@ -9,6 +9,7 @@
 #include "fracsim/io/parameters.hpp"
 #include "fracsim/io/progress.hpp"
 #include "fracsim/io/run_output.hpp"
+#include "fracsim/io/run_times.hpp"
 #include "fracsim/parallel/link_system.hpp"
 #include "fracsim/parallel/partition.hpp"
 #include "fracsim/registry.hpp"
@@ -87,6 +88,8 @@ int rankOf(MPI_Comm comm) {
 int runDeck(const std::string& deckPath, MPI_Comm comm, std::ostream& log,
             std::ostream* progressStream, bool inPlace) {
   const bool root = rankOf(comm) == 0;
+  RunTimes times;
+  times.start(RunTimes::SetUp);
   const auto start = std::chrono::steady_clock::now();
   const auto deck = readDeckFile(deckPath);
   const std::string deckDirectory = std::filesystem::path(deckPath).parent_path().string();
@@ -102,6 +105,7 @@ int runDeck(const std::string& deckPath, MPI_Comm comm, std::ostream& log,
   const auto teuchosComm = Teuchos::rcp(new Teuchos::MpiComm<int>(comm));
   const auto owner = coordinateBisection(model.lattice, teuchosComm->getSize());
   LinkSystem system(model.lattice, model.material, owner, teuchosComm);
+  system.setRunTimes(&times);
   system.enableContact(model.contact, model.fracture.enabled);
   const auto integrator = Registry<Integrator>::instance().create(model.time.type);
 
@@ -109,6 +113,7 @@ int runDeck(const std::string& deckPath, MPI_Comm comm, std::ostream& log,
   if (root)
     writeDeckFile(model.deck, directory.file("deck.xml"));
   RunOutput output(model, directory, system.ownedNodes(), system.ownedLinks(), comm);
+  output.setRunTimes(&times);
   const std::vector<char> intact(static_cast<std::size_t>(model.lattice.numLinks()), 0);
   const std::vector<double> never(intact.size(), 0.0);
   if (!integrator) {
@@ -124,6 +129,7 @@ int runDeck(const std::string& deckPath, MPI_Comm comm, std::ostream& log,
   FractureState fracture(model, system);
   Progress progress(root ? progressStream : nullptr, inPlace);
   IntegratorContext context{model, system, output, fracture, log, progress};
+  times.stop();
   integrator->run(context);
   output.finish(fracture.broken(), fracture.breakTime());
   if (root && fracture.enabled())
@@ -132,6 +138,7 @@ int runDeck(const std::string& deckPath, MPI_Comm comm, std::ostream& log,
   directory.commit();
   if (root)
     log << "fracsim: wrote the results to " << directory.directory() << "/\n";
+  times.report(log, comm, model.lattice.numLinks(), progress.stepsTaken());
   return 0;
 }
 

@@ -20,10 +20,11 @@ void Progress::start(long steps, double finalTime) {
 }
 
 void Progress::step(long step, double t) {
-  if (!active_)
-    return;
+  // Counted also when quiet: the run-time report divides by it.
   done_ = step;
   time_ = t;
+  if (!active_)
+    return;
   const auto now = std::chrono::steady_clock::now();
   if (std::chrono::duration<double>(now - reported_).count() >= interval_) {
     reported_ = now;

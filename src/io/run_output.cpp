@@ -3,6 +3,7 @@
 #include "fracsim/app/simulation.hpp"
 #include "fracsim/io/crack_picture.hpp"
 #include "fracsim/io/output_directory.hpp"
+#include "fracsim/io/run_times.hpp"
 
 #include <algorithm>
 #include <cstdio>
@@ -23,6 +24,7 @@ std::vector<int> positions(const std::vector<int>& nodes, int numNodes) {
 
 struct RunOutput::Impl {
   const Model& model;
+  RunTimes* times = nullptr;
   MPI_Comm comm;
   int rank = 0;
   std::vector<int> ownedNodes, ownedLinks, ownedPosition;
@@ -83,8 +85,13 @@ RunOutput::RunOutput(const Model& model, const OutputDirectory& directory,
 
 RunOutput::~RunOutput() = default;
 
+void RunOutput::setRunTimes(RunTimes* times) {
+  impl_->times = times;
+}
+
 void RunOutput::write(const StepState& state) {
   Impl& s = *impl_;
+  TimedScope timed(s.times, RunTimes::Output);
   if (state.tracked) {
     const auto& trackedNodes = s.model.output.trackedNodes;
     const auto values = s.collect(state.displacement, trackedNodes, true);
@@ -157,6 +164,7 @@ void RunOutput::write(const StepState& state) {
 }
 
 void RunOutput::finish(const std::vector<char>& broken, const std::vector<double>& breakTime) {
+  TimedScope timed(impl_->times, RunTimes::Output);
   if (impl_->rank != 0)
     return;
   std::vector<int> flags(broken.begin(), broken.end());

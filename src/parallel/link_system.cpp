@@ -1,5 +1,7 @@
 #include "fracsim/parallel/link_system.hpp"
 
+#include "fracsim/io/run_times.hpp"
+
 #include "fracsim/parallel/contact_system.hpp"
 
 #include "fracsim/physics/energy_consistent_link.hpp"
@@ -137,6 +139,7 @@ double LinkSystem::contactPotential() const {
 }
 
 void LinkSystem::contactForce(const Vector& d, Vector& force) const {
+  TimedScope timed(runTimes_, RunTimes::Contact);
   force.putScalar(0.0);
   if (contact_)
     contact_->addForce(d, force);
@@ -145,6 +148,7 @@ void LinkSystem::contactForce(const Vector& d, Vector& force) const {
 void LinkSystem::addContact(const Vector& d, Vector& force, CrsMatrix* tangent) const {
   if (!contact_)
     return;
+  TimedScope timed(runTimes_, RunTimes::Contact);
   contact_->addForce(d, force);
   if (tangent)
     contact_->addTangent(*tangent);
@@ -312,6 +316,7 @@ gatherLink(int k, const Kokkos::View<int* [2], DeviceType>& nodes,
 } // namespace
 
 double LinkSystem::internalForce(const Vector& d, Vector& force) const {
+  TimedScope timed(runTimes_, RunTimes::Forces);
   gather(d);
   force.putScalar(0.0);
   const auto nodes = linkNodes_;
@@ -352,6 +357,7 @@ double LinkSystem::internalForce(const Vector& d, Vector& force) const {
 
 double LinkSystem::internalForceCheckingFracture(const Vector& d, Vector& force,
                                                  int& failures) const {
+  TimedScope timed(runTimes_, RunTimes::Forces);
   const double energy = linkForceCheckingFracture(d, force, failures);
   addContact(d, force, nullptr);
   return energy;
@@ -461,6 +467,7 @@ void LinkSystem::computeTangentOffsets(const CrsMatrix& tangent) const {
 
 double LinkSystem::internalForceAndTangent(const Vector& d, Vector& force,
                                            CrsMatrix& tangent) const {
+  TimedScope timed(runTimes_, RunTimes::Forces);
   if (!tangentOffsetsValid_)
     computeTangentOffsets(tangent);
   gather(d);
@@ -516,6 +523,7 @@ double LinkSystem::internalForceAndTangent(const Vector& d, Vector& force,
 
 void LinkSystem::stressAveragedForce(const Vector& dOld, const Vector& dNew, double alpha1,
                                      Vector& force, CrsMatrix* tangent) const {
+  TimedScope timed(runTimes_, RunTimes::Forces);
   if (tangent && !tangentOffsetsValid_)
     computeTangentOffsets(*tangent);
   gather(dNew);

@@ -5,6 +5,7 @@
 
 #include "fracsim/input_error.hpp"
 #include "fracsim/io/parameters.hpp"
+#include "fracsim/io/run_times.hpp"
 #include "fracsim/time/integrator.hpp"
 
 #include <NOX_Observer.hpp>
@@ -293,6 +294,7 @@ void NonlinearSolver::setConstrainedDofs(const std::vector<char>& constrained) {
 }
 
 SolveReport NonlinearSolver::solve(NonlinearProblem& problem, Vector& x, const Vector& prescribed) {
+  TimedScope timed(impl_->system.runTimes(), RunTimes::Solve);
   Vector guess(x, Teuchos::Copy);
   SolveReport report = solveOnce(problem, x, prescribed);
   // Each growth adds the pairs that touched; a few rounds cover a contact front.

@@ -1,6 +1,7 @@
 #include "fracsim/time/fracture_state.hpp"
 
 #include "fracsim/app/simulation.hpp"
+#include "fracsim/io/run_times.hpp"
 
 namespace fracsim {
 
@@ -24,12 +25,14 @@ FractureState::FractureState(const Model& model, LinkSystem& system)
 int FractureState::breakLinks(const Vector& d, double t, int cap, bool bookEnergy) {
   if (!enabled_)
     return 0;
+  TimedScope timed(system_.runTimes(), RunTimes::Fracture);
   return apply(system_.findFailures(d), t, cap, bookEnergy);
 }
 
 int FractureState::breakFound(double t, int cap, bool bookEnergy) {
   if (!enabled_)
     return 0;
+  TimedScope timed(system_.runTimes(), RunTimes::Fracture);
   return apply(system_.collectFailures(), t, cap, bookEnergy);
 }
 

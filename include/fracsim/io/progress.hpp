@@ -22,6 +22,8 @@ public:
   void step(long step, double t);
   /// Ends the phase: a last report, and the line ends.
   void finish();
+  /// The last step reported.
+  long stepsTaken() const { return done_; }
 
 private:
   /// Writes the current state.

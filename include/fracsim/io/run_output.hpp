@@ -14,6 +14,7 @@ namespace fracsim {
 
 struct Model;
 class OutputDirectory;
+class RunTimes;
 
 /// The state of one output step, on this rank's owned nodes (3 values per node, in the owned
 /// order given to RunOutput) and over all links.
@@ -40,6 +41,9 @@ public:
   /// Appends one output step to fields.h5/.xdmf, energy.csv and, when the deck asks for it,
   /// force_displacement.csv (a field step), and to tracked.csv (a tracked step).
   void write(const StepState& state);
+
+  /// Charges the writing to `times` from now on (null: not timed).
+  void setRunTimes(RunTimes* times);
 
   /// Writes links.csv: which links broke and when (break times per global link, ignored for
   /// intact links).

@@ -29,6 +29,7 @@ Teuchos::RCP<const Map> dofMap(const std::vector<int>& nodes, const Teuchos::RCP
 std::vector<double> hostCopy(const Vector& vector);
 
 class ContactSystem;
+class RunTimes;
 
 /// Distributed links of one lattice and the kernels over them, and the contact between cells
 /// they do not link (parallel/contact_system.hpp), which every force below includes once
@@ -45,6 +46,10 @@ public:
   /// effect when the list disables it or the cells have no polygons); `linksCanBreak` when
   /// fracture is on.
   void enableContact(const ContactParameters& parameters, bool linksCanBreak);
+  /// Charges the forces and the contact to `times` from now on (null: not timed).
+  void setRunTimes(RunTimes* times) { runTimes_ = times; }
+  /// The RunTimes of the run, or null.
+  RunTimes* runTimes() const { return runTimes_; }
   /// The contact, or null when it is off.
   const ContactSystem* contact() const { return contact_.get(); }
   /// Accepts the contact's friction state at the last force evaluation: schemes call it once
@@ -158,6 +163,7 @@ private:
 
   const Lattice& lattice_;
   std::vector<int> owner_;
+  RunTimes* runTimes_ = nullptr;
   std::unique_ptr<ContactSystem> contact_;
   std::vector<std::array<int, 2>> contactCouplings_; ///< global node pairs added to the graph
   std::vector<int> localIndex_;                      ///< per global node, -1 when not local

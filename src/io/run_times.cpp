@@ -1,0 +1,81 @@
+#include "fracsim/io/run_times.hpp"
+
+#include <cstdio>
+#include <ostream>
+
+namespace fracsim {
+
+RunTimes::RunTimes() : begun_(Clock::now()), changed_(begun_) {}
+
+void RunTimes::charge(Clock::time_point now) {
+  if (!running_.empty())
+    seconds_[running_.back()] += std::chrono::duration<double>(now - changed_).count();
+  changed_ = now;
+}
+
+void RunTimes::start(Part part) {
+  charge(Clock::now());
+  running_.push_back(part);
+}
+
+void RunTimes::stop() {
+  charge(Clock::now());
+  if (!running_.empty())
+    running_.pop_back();
+}
+
+double RunTimes::elapsed() const {
+  return std::chrono::duration<double>(Clock::now() - begun_).count();
+}
+
+double RunTimes::seconds(Part part) const {
+  if (part != Other)
+    return seconds_[part];
+  double claimed = 0.0;
+  for (int p = 0; p < PartCount; ++p)
+    if (p != Other)
+      claimed += seconds_[p];
+  return elapsed() - claimed;
+}
+
+const char* RunTimes::name(Part part) {
+  static const char* const names[PartCount] = {"set-up",  "forces", "solve", "fracture",
+                                               "contact", "output", "other"};
+  return names[part];
+}
+
+void RunTimes::report(std::ostream& log, MPI_Comm comm, long links, long steps) const {
+  int ranks = 1, rank = 0;
+  MPI_Comm_size(comm, &ranks);
+  MPI_Comm_rank(comm, &rank);
+  std::array<double, PartCount + 1> mean{};
+  for (int p = 0; p < PartCount; ++p)
+    mean[p] = seconds(static_cast<Part>(p));
+  mean[PartCount] = elapsed();
+  MPI_Allreduce(MPI_IN_PLACE, mean.data(), PartCount + 1, MPI_DOUBLE, MPI_SUM, comm);
+  if (rank != 0)
+    return;
+  for (double& m : mean)
+    m /= ranks;
+  const double total = mean[PartCount];
+  char line[160];
+  std::snprintf(line, sizeof line, "fracsim: wall time %.3g s", total);
+  log << line << (ranks > 1 ? " (mean of the ranks)" : "") << ":";
+  for (int p = 0; p < PartCount; ++p) {
+    std::snprintf(line, sizeof line, " %s %.3g s (%.0f %%)%s", name(static_cast<Part>(p)), mean[p],
+                  total > 0.0 ? 100.0 * mean[p] / total : 0.0, p + 1 < PartCount ? "," : "\n");
+    log << line;
+  }
+  // Throughput over the time stepping, LAMMPS-style: what a rank moves per second.
+  const double stepping = total - mean[SetUp];
+  if (steps > 0 && stepping > 0.0) {
+    std::snprintf(
+        line, sizeof line,
+        "fracsim: %.3g link-steps per second per rank (%ld links, %ld steps, %d rank%s)\n",
+        static_cast<double>(links) * static_cast<double>(steps) / stepping / ranks, links, steps,
+        ranks, ranks > 1 ? "s" : "");
+    log << line;
+  }
+}
+
+} // namespace fracsim
