@@ -552,3 +552,86 @@ TEST(Rayleigh, MassDampingFollowsTheDampedRecurrenceAndIsBooked) {
   EXPECT_GT(last[5], 0.5 * initial);            // most of the energy went into damping
   EXPECT_LT(std::abs(last[8]), 1e-6 * initial); // and the books balance
 }
+
+namespace {
+
+/// The whirl of a link about its pin under Newmark, in steps of dt with at most `iterations`
+/// Newton iterations and `cuts` step cuts; the run's status, its message and its energy rows.
+struct CutRun {
+  int status = 0;
+  std::string message;
+  std::vector<std::vector<double>> energy;
+};
+CutRun whirlWithCuts(const std::string& name, double dt, int iterations, int cuts,
+                     const std::string& scheme = "Newmark") {
+  const fs::path dir = scratch("cuts_" + name);
+  writeTwoNodes(dir, 0.02, 1e-7, 0.002);
+  const std::string conditions = R"xml(  <ParameterList name="Boundary Conditions">
+    <ParameterList name="pin"><Parameter name="Node IDs" type="Array(int)" value="{0}"/>
+      <Parameter name="Dofs" type="string" value="u v"/></ParameterList>
+  </ParameterList>
+  <ParameterList name="Initial Conditions">
+    <ParameterList name="throw"><Parameter name="Node IDs" type="Array(int)" value="{1}"/>
+      <Parameter name="Velocity" type="Array(double)" value="{0.0, 30.0, 0.0}"/></ParameterList>
+  </ParameterList>
+)xml";
+  const std::string integrator =
+      "    <Parameter name=\"Type\" type=\"string\" value=\"" + scheme +
+      "\"/>\n"
+      "    <Parameter name=\"Maximum Nonlinear Iterations\" type=\"int\" value=\"" +
+      std::to_string(iterations) +
+      "\"/>\n"
+      "    <Parameter name=\"Maximum Step Cuts\" type=\"int\" value=\"" +
+      std::to_string(cuts) + "\"/>\n";
+  CutRun result;
+  result.status = run(dir, twoNodeDeck(conditions, integrator, dt, 40 * dt), &result.message);
+  const fs::path folder = dir / (result.status == 0 ? "results" : "results.failed");
+  result.energy = readCsv(folder / "energy.csv");
+  return result;
+}
+
+} // namespace
+
+TEST(StepCutting, AStepThatDoesNotConvergeIsHalvedUntilItDoes) {
+  // 0.6 rad per step of the whirl: with at most 3 Newton iterations the full steps fail.
+  const CutRun plain = whirlWithCuts("none", 2e-5, 3, 0);
+  EXPECT_NE(plain.status, 0);
+  EXPECT_NE(plain.message.find("Newmark: step 1 (t = 2e-05 s) did not converge"),
+            std::string::npos)
+      << plain.message;
+  EXPECT_NE(plain.message.find("Maximum Step Cuts"), std::string::npos) << plain.message;
+
+  // With cuts the run completes: every output step is there, and Newmark's energy identity
+  // holds across the sub-steps (the balance error stays at round-off).
+  const CutRun cut = whirlWithCuts("four", 2e-5, 3, 4);
+  ASSERT_EQ(cut.status, 0) << cut.message;
+  ASSERT_EQ(cut.energy.size(), 41u);
+  EXPECT_NEAR(cut.energy.back()[0], 40 * 2e-5, 1e-15);
+  const double initial = cut.energy[0][1] + cut.energy[0][2];
+  for (const auto& row : cut.energy)
+    EXPECT_LT(std::abs(row[8]), 1e-9 * initial) << "t = " << row[0];
+
+  // When even the smallest sub-step fails, the run stops, naming the time it reached, and the
+  // state there is the last row of the failed run's outputs.
+  const CutRun tooFew = whirlWithCuts("two_iterations", 1e-5, 2, 4);
+  EXPECT_NE(tooFew.status, 0);
+  EXPECT_NE(tooFew.message.find("not even cut 4 times, to dt = 6.25e-07 s"), std::string::npos)
+      << tooFew.message;
+  const auto at = tooFew.message.find("last good state, at t = ");
+  ASSERT_NE(at, std::string::npos) << tooFew.message;
+  const double reached = std::strtod(tooFew.message.c_str() + at + 24, nullptr);
+  EXPECT_GT(reached, 0.0);
+  ASSERT_FALSE(tooFew.energy.empty());
+  EXPECT_NEAR(tooFew.energy.back()[0], reached, 1e-12);
+}
+
+TEST(StepCutting, EnergyDecayingCutsTooAndItsEnergyStillDecays) {
+  EXPECT_NE(whirlWithCuts("ed_none", 2e-5, 3, 0, "Energy Decaying").status, 0);
+  const CutRun cut = whirlWithCuts("ed_four", 2e-5, 3, 4, "Energy Decaying");
+  ASSERT_EQ(cut.status, 0) << cut.message;
+  ASSERT_EQ(cut.energy.size(), 41u);
+  for (std::size_t n = 1; n < cut.energy.size(); ++n)
+    EXPECT_LE(cut.energy[n][1] + cut.energy[n][2],
+              (cut.energy[n - 1][1] + cut.energy[n - 1][2]) * (1.0 + 1e-12))
+        << "t = " << cut.energy[n][0];
+}

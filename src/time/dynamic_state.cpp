@@ -7,6 +7,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <sstream>
 
 namespace fracsim {
 
@@ -98,13 +99,57 @@ bool DynamicState::isFieldStep(int step, int steps) const {
   return step % context.model.output.interval == 0 || step == steps;
 }
 
+void DynamicState::writeNow(double t, const Vector& internalForce) const {
+  // Step 0 of 0 is a field and a tracked step.
+  write(0, 0, t, internalForce);
+}
+
+int DynamicState::advanceCutting(const std::string& scheme, int step, int steps, double t,
+                                 double h, const std::function<bool(double, double)>& advance,
+                                 const Vector& internalForce) {
+  const int maxCuts = context.model.deck.sublist("Time Integrator").get<int>("Maximum Step Cuts");
+  double reached = t;
+  // Depth-first halving: each interval either converges or is split in two.
+  std::function<int(double, double, int)> interval = [&](double start, double length,
+                                                         int cuts) -> int {
+    if (advance(start, length)) {
+      reached = start + length;
+      return 1;
+    }
+    if (cuts == maxCuts)
+      return 0;
+    const int first = interval(start, 0.5 * length, cuts + 1);
+    if (first == 0)
+      return 0;
+    const int second = interval(start + 0.5 * length, 0.5 * length, cuts + 1);
+    return second == 0 ? 0 : first + second;
+  };
+  const int taken = interval(t, h, 0);
+  if (taken > 0)
+    return taken;
+  // The state at `reached` is good: keep it unless step `step - 1` already wrote it.
+  if (reached > t || !isFieldStep(step - 1, steps))
+    writeNow(reached, internalForce);
+  std::ostringstream message;
+  message << scheme << ": step " << step << " (t = " << t + h << " s) did not converge";
+  if (maxCuts > 0)
+    message << ", not even cut " << maxCuts << " times, to dt = " << std::ldexp(h, -maxCuts)
+            << " s";
+  message << " (Time Integrator/Maximum Step Cuts); the last good state, at t = " << reached
+          << " s, is the last output";
+  throw SolutionError(message.str());
+}
+
 void DynamicState::write(int step, int steps, double t, const Vector& internalForce) const {
   StepState state;
   state.fields = isFieldStep(step, steps);
   state.tracked = step % context.model.output.trackedInterval == 0 || step == steps;
   if (!state.fields && !state.tracked)
     return;
-  const auto displacement = hostCopy(d), velocity = hostCopy(v), force = hostCopy(internalForce);
+  // A tracked-only step needs the displacements alone.
+  const auto displacement = hostCopy(d);
+  const auto velocity = state.fields ? hostCopy(v) : std::vector<double>();
+  const auto force = state.fields ? hostCopy(internalForce) : std::vector<double>();
   state.time = t;
   state.displacement = &displacement;
   state.velocity = &velocity;

@@ -17,6 +17,7 @@
 #include "fracsim/time/dynamic_state.hpp"
 #include "fracsim/time/fracture_state.hpp"
 
+#include <optional>
 #include <ostream>
 #include <sstream>
 
@@ -125,28 +126,29 @@ public:
             << ", alpha1 " << alpha1 << ", alpha2 " << alpha2 << "), " << steps << " steps of "
             << dt << " s\n";
 
-    EnergyDecayingStep step(s, dt, alpha1, alpha2, stressAveraged);
+    EnergyDecayingStep nominal(s, dt, alpha1, alpha2, stressAveraged);
+    std::optional<EnergyDecayingStep> cut; // the residual of a cut step, of its own length
     long totalIterations = 0;
-    c.progress.start(steps, steps * dt);
-    for (int n = 0; n < steps; ++n) {
-      const double next = (n + 1) * dt;
-      s.externalForce(next - 0.5 * dt, loadMid);
+    int cutSteps = 0;
+    // One step [t, t + h]: false, with the state unchanged, when Newton does not converge.
+    auto advance = [&](double t, double h) -> bool {
+      const double next = t + h;
+      if (h != dt)
+        cut.emplace(s, h, alpha1, alpha2, stressAveraged);
+      EnergyDecayingStep& step = h == dt ? nominal : *cut;
+      s.externalForce(next - 0.5 * h, loadMid);
       s.prescribedValues(next, prescribed);
       step.prepare(loadMid, internal);
-      s.predict(dt, prescribed, x);
+      s.predict(h, prescribed, x);
       SolveReport report = solver.solve(step, x, prescribed);
       // Break the most critical links and solve the step again, until none violates.
       while (report.converged && s.breakLinksAndRefresh(x, next, internal)) {
         step.prepare(loadMid, internal);
         report = solver.solve(step, x, prescribed);
       }
-      if (!report.converged) {
-        std::ostringstream message;
-        message << "Energy Decaying: step " << n + 1 << " (t = " << next
-                << " s) did not converge in " << report.iterations << " Newton iterations";
-        throw SolutionError(message.str());
-      }
       totalIterations += report.iterations;
+      if (!report.converged)
+        return false;
       step.velocityJump(x, dv);
       increment.update(1.0, x, -1.0, s.d, 0.0);
       const double storedBefore = s.energy.stored;
@@ -177,13 +179,28 @@ public:
       s.v.update(1.0, dv, 1.0);
       s.energy.stored = c.system.internalForce(s.d, internal);
       s.energy.kinetic = s.kineticEnergy(s.v);
+      return true;
+    };
+
+    c.progress.start(steps, steps * dt);
+    for (int n = 0; n < steps; ++n) {
+      const double next = (n + 1) * dt;
+      const int taken =
+          s.advanceCutting("Energy Decaying", n + 1, steps, n * dt, dt, advance, internal);
+      if (taken > 1) {
+        ++cutSteps;
+        if (root)
+          c.log << "fracsim: energy decaying: step " << n + 1 << " (t = " << next
+                << " s) did not converge; taken in " << taken << " sub-steps\n";
+      }
       s.write(n + 1, steps, next, internal);
       c.progress.step(n + 1, next);
     }
     c.progress.finish();
     if (root)
       c.log << "fracsim: energy decaying: " << totalIterations << " Newton iterations in " << steps
-            << " steps\n";
+            << " steps" << (cutSteps ? ", " + std::to_string(cutSteps) + " of them cut" : "")
+            << "\n";
   }
 };
 

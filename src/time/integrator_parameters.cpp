@@ -26,6 +26,10 @@ Teuchos::ParameterList timeIntegratorValidParameters() {
   declareDouble(list, "Rayleigh Stiffness Coefficient", 0.0,
                 "a1 of the damping C = a0 M + a1 K0 [s]", nonNegative());
 
+  declareInt(list, "Maximum Step Cuts", 4,
+             "Implicit schemes: how many times a step whose Newton solve does not converge is "
+             "halved (into 2, 4, ... sub-steps; 4: down to dt/16) before the run stops",
+             closed(0, 20));
   declareNewtonParameters(list);
 
   // Every scheme declares its own sublist.

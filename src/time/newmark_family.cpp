@@ -6,6 +6,7 @@
 #include "fracsim/time/fracture_state.hpp"
 
 #include <cmath>
+#include <optional>
 #include <ostream>
 #include <sstream>
 
@@ -107,15 +108,20 @@ void runNewmarkFamily(IntegratorContext& c, const NewmarkCoefficients& k,
     c.log << "fracsim: " << scheme << " (alpha " << k.alpha << ", beta " << k.beta << ", gamma "
           << k.gamma << "), " << steps << " steps of " << dt << " s\n";
 
-  NewmarkStep step(s, k, dt);
+  NewmarkStep nominal(s, k, dt);
+  std::optional<NewmarkStep> cut; // the residual of a cut step, of its own length
   long totalIterations = 0;
-  c.progress.start(steps, steps * dt);
-  for (int n = 0; n < steps; ++n) {
-    const double next = (n + 1) * dt;
+  int cutSteps = 0;
+  // One step [t, t + h]: false, with the state unchanged, when Newton does not converge.
+  auto advance = [&](double t, double h) -> bool {
+    const double next = t + h;
+    if (h != dt)
+      cut.emplace(s, k, h);
+    NewmarkStep& step = h == dt ? nominal : *cut;
     s.externalForce(next, nextLoad);
     s.prescribedValues(next, prescribed);
     step.prepare(internal, damping, load, nextLoad);
-    s.predict(dt, prescribed, x);
+    s.predict(h, prescribed, x);
     SolveReport report = solver.solve(step, x, prescribed);
     // Break the most critical links and solve the step again, until none violates; the
     // start-of-step forces then lose the broken links too.
@@ -123,13 +129,9 @@ void runNewmarkFamily(IntegratorContext& c, const NewmarkCoefficients& k,
       step.prepare(internal, damping, load, nextLoad);
       report = solver.solve(step, x, prescribed);
     }
-    if (!report.converged) {
-      std::ostringstream message;
-      message << scheme << ": step " << n + 1 << " (t = " << next << " s) did not converge in "
-              << report.iterations << " Newton iterations";
-      throw SolutionError(message.str());
-    }
     totalIterations += report.iterations;
+    if (!report.converged)
+      return false;
     step.kinematics(x, a1, v1);
     const double storedBefore = s.energy.stored, kineticBefore = s.kineticEnergy(s.v);
     s.energy.stored = c.system.internalForce(x, nextInternal);
@@ -177,13 +179,27 @@ void runNewmarkFamily(IntegratorContext& c, const NewmarkCoefficients& k,
     s.energy.numerical += external + supports - dissipated - (s.energy.kinetic - kineticBefore) -
                           (s.energy.stored - storedBefore) -
                           (c.system.contactEnergy() - contactBefore);
+    return true;
+  };
+
+  c.progress.start(steps, steps * dt);
+  for (int n = 0; n < steps; ++n) {
+    const double next = (n + 1) * dt;
+    const int taken = s.advanceCutting(scheme, n + 1, steps, n * dt, dt, advance, internal);
+    if (taken > 1) {
+      ++cutSteps;
+      if (root)
+        c.log << "fracsim: " << scheme << ": step " << n + 1 << " (t = " << next
+              << " s) did not converge; taken in " << taken << " sub-steps\n";
+    }
     s.write(n + 1, steps, next, internal);
     c.progress.step(n + 1, next);
   }
   c.progress.finish();
   if (root)
     c.log << "fracsim: " << scheme << ": " << totalIterations << " Newton iterations in " << steps
-          << " steps\n";
+          << " steps" << (cutSteps ? ", " + std::to_string(cutSteps) + " of them cut" : "")
+          << "\n";
 }
 
 } // namespace fracsim

@@ -7,6 +7,8 @@
 #include "fracsim/parallel/link_system.hpp"
 #include "fracsim/time/integrator.hpp"
 
+#include <functional>
+#include <string>
 #include <vector>
 
 namespace fracsim {
@@ -51,6 +53,9 @@ public:
   /// steps, tracked rows at the tracked steps) from the current d, v, internal force and
   /// energy terms; nothing on other steps.
   void write(int step, int steps, double t, const Vector& internalForce) const;
+  /// Writes fields, energies and tracked rows at time t whatever the step (the last good state
+  /// of a run that cannot go on).
+  void writeNow(double t, const Vector& internalForce) const;
 
   /// 2 / omega_max for the lumped mass and K0, with omega_max^2 bounded from above by the
   /// Gershgorin bound of M^-1/2 K0 M^-1/2 over the free dofs (a guaranteed bound, exact for one
@@ -59,6 +64,16 @@ public:
 
   /// The number of equal steps that covers Final Time with steps no longer than dt.
   static int stepsFor(double finalTime, double dt);
+
+  /// Takes step `step` of an implicit scheme, [t, t + h], by `advance(t, h)` (which returns
+  /// false, leaving the state as it was, when its Newton solve did not converge), halving a step
+  /// that does not converge into two, up to `Time Integrator/Maximum Step Cuts` times. Returns
+  /// the number of sub-steps taken (1 without a cut); when even the smallest sub-step fails,
+  /// writes the last good state and throws SolutionError naming `scheme`, the step and the
+  /// time reached.
+  int advanceCutting(const std::string& scheme, int step, int steps, double t, double h,
+                     const std::function<bool(double, double)>& advance,
+                     const Vector& internalForce);
 };
 
 } // namespace fracsim
