@@ -15,6 +15,23 @@ endif()
 
 option(FRACSIM_WERROR "Treat compiler warnings as errors" OFF)
 option(FRACSIM_BENCHMARKS "Build the benchmarks (needs libbenchmark-dev)" ON)
+option(FRACSIM_SANITIZE "Build with AddressSanitizer and UndefinedBehaviorSanitizer" OFF)
+option(FRACSIM_FUZZ "Build the libFuzzer targets of tests/fuzz (clang; implies the sanitizers)" OFF)
+set(FRACSIM_FUZZ_SECONDS 30 CACHE STRING "How long each fuzzing ctest runs [s]")
+
+# scripts/run-sanitized-tests configures a build with both (clang, build-sanitize/).
+if(FRACSIM_SANITIZE OR FRACSIM_FUZZ)
+  add_compile_options(-fsanitize=address,undefined -fno-sanitize-recover=undefined
+                      -fno-omit-frame-pointer)
+  add_link_options(-fsanitize=address,undefined)
+endif()
+if(FRACSIM_FUZZ)
+  if(NOT CMAKE_CXX_COMPILER_ID STREQUAL "Clang")
+    message(FATAL_ERROR "FRACSIM_FUZZ needs clang (CXX=clang++): libFuzzer is clang's")
+  endif()
+  # Coverage for libFuzzer in every unit; only the fuzz targets link its main.
+  add_compile_options(-fsanitize=fuzzer-no-link)
+endif()
 
 find_package(MPI REQUIRED COMPONENTS C CXX)
 # The deprecated MPI C++ bindings are not used; skipping them silences their warnings.

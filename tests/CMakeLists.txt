@@ -77,3 +77,19 @@ if(no_matplotlib EQUAL 0)
                    -P ${CMAKE_CURRENT_SOURCE_DIR}/cli_plots.cmake)
   set_tests_properties(cli_plots PROPERTIES DEPENDS cli_two_ranks)
 endif()
+
+# libFuzzer targets for the two readers of user files, each run for FRACSIM_FUZZ_SECONDS from
+# the seed corpus in tests/fuzz (new inputs it finds go to the build folder).
+if(FRACSIM_FUZZ)
+  foreach(reader deck lattice)
+    add_executable(${reader}_fuzzer fuzz/${reader}_fuzzer.cpp)
+    target_link_libraries(${reader}_fuzzer PRIVATE fracsim_core fracsim_warnings)
+    target_link_options(${reader}_fuzzer PRIVATE -fsanitize=fuzzer)
+    add_test(NAME fuzz_${reader}
+             COMMAND ${CMAKE_COMMAND} -DFUZZER=$<TARGET_FILE:${reader}_fuzzer>
+                     -DSEEDS=${CMAKE_CURRENT_SOURCE_DIR}/fuzz/${reader}
+                     -DCORPUS=${CMAKE_CURRENT_BINARY_DIR}/fuzz/${reader}
+                     -DSECONDS=${FRACSIM_FUZZ_SECONDS}
+                     -P ${CMAKE_CURRENT_SOURCE_DIR}/fuzz/run_fuzzer.cmake)
+  endforeach()
+endif()

@@ -15,6 +15,7 @@
 #include <cstdio>
 #include <filesystem>
 #include <fstream>
+#include <sstream>
 
 namespace fracsim {
 
@@ -33,15 +34,22 @@ Teuchos::RCP<Teuchos::ParameterList> fracsimValidParameters() {
 }
 
 Teuchos::RCP<Teuchos::ParameterList> readDeckFile(const std::string& path) {
-  std::ifstream probe(path);
-  if (!probe)
+  std::ifstream in(path, std::ios::binary);
+  if (!in)
     throw InputError("cannot read the deck '" + path + "'");
-  probe.close();
+  std::ostringstream text;
+  text << in.rdbuf();
+  if (in.bad())
+    throw InputError("cannot read the deck '" + path + "'");
+  return readDeckText(text.str(), path);
+}
+
+Teuchos::RCP<Teuchos::ParameterList> readDeckText(const std::string& xml, const std::string& name) {
   try {
-    return Teuchos::getParametersFromXmlFile(path);
+    return Teuchos::getParametersFromXmlString(xml);
   } catch (const std::exception& e) {
     // Teuchos' parser messages carry the line; keep them, prefixed by the file.
-    throw InputError("the deck '" + path + "' is not a valid XML parameter list: " + e.what());
+    throw InputError("the deck '" + name + "' is not a valid XML parameter list: " + e.what());
   }
 }
 

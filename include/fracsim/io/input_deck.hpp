@@ -17,6 +17,10 @@ Teuchos::RCP<Teuchos::ParameterList> fracsimValidParameters();
 /// Reads an XML deck; InputError naming the file when it cannot be read or parsed.
 Teuchos::RCP<Teuchos::ParameterList> readDeckFile(const std::string& path);
 
+/// Parses the text of an XML deck; InputError naming `name` (the deck's file) when it is not
+/// a valid XML parameter list.
+Teuchos::RCP<Teuchos::ParameterList> readDeckText(const std::string& xml, const std::string& name);
+
 /// Validates a deck against fracsimValidParameters() and fills in every default; InputError
 /// naming the full parameter path otherwise.
 void validateDeck(Teuchos::ParameterList& deck);
