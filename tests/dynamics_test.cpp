@@ -3,6 +3,7 @@
 // step of central differences, energy conservation of Newmark on a linear lattice, and the energy
 // of a link whirling about a pin (large rotations) for the energy-decaying scheme.
 
+#include "fracsim/app/interruption.hpp"
 #include "fracsim/app/simulation.hpp"
 
 #include "test_support.hpp"
@@ -11,6 +12,7 @@
 #include <mpi.h>
 
 #include <cmath>
+#include <csignal>
 #include <filesystem>
 #include <fstream>
 #include <functional>
@@ -596,8 +598,7 @@ TEST(StepCutting, AStepThatDoesNotConvergeIsHalvedUntilItDoes) {
   // 0.6 rad per step of the whirl: with at most 3 Newton iterations the full steps fail.
   const CutRun plain = whirlWithCuts("none", 2e-5, 3, 0);
   EXPECT_NE(plain.status, 0);
-  EXPECT_NE(plain.message.find("Newmark: step 1 (t = 2e-05 s) did not converge"),
-            std::string::npos)
+  EXPECT_NE(plain.message.find("Newmark: step 1 (t = 2e-05 s) did not converge"), std::string::npos)
       << plain.message;
   EXPECT_NE(plain.message.find("Maximum Step Cuts"), std::string::npos) << plain.message;
 
@@ -634,4 +635,23 @@ TEST(StepCutting, EnergyDecayingCutsTooAndItsEnergyStillDecays) {
     EXPECT_LE(cut.energy[n][1] + cut.energy[n][2],
               (cut.energy[n - 1][1] + cut.energy[n - 1][2]) * (1.0 + 1e-12))
         << "t = " << cut.energy[n][0];
+}
+
+TEST(Interruption, AStopRequestEndsTheRunAfterTheStepWithItsStateWritten) {
+  // What SIGINT does to the program: the loop stops after the step it is in, writes that state
+  // (step 1, off the output interval of 1 here, so already written once and not twice).
+  const fs::path dir = scratch("interrupted");
+  writeTwoNodes(dir, kMass, 1.0, 0.01);
+  const std::string type = "    <Parameter name=\"Type\" type=\"string\" value=\"Newmark\"/>\n";
+  fracsim::requestStop(SIGINT);
+  std::string message;
+  const int status = run(dir, twoNodeDeck(kOscillatorConditions, type, 1e-6, 1e-4), &message);
+  fracsim::clearStopRequest();
+  EXPECT_NE(status, 0);
+  EXPECT_NE(message.find("Newmark: stopped by SIGINT after step 1 of 100 (t = 1e-06 s)"),
+            std::string::npos)
+      << message;
+  const auto rows = readCsv(dir / "results.failed" / "tracked.csv");
+  ASSERT_EQ(rows.size(), 2u); // t = 0 and the step it stopped after
+  EXPECT_NEAR(rows[1][0], 1e-6, 1e-18);
 }

@@ -1,5 +1,6 @@
 #include "fracsim/app/simulation.hpp"
 
+#include "fracsim/app/interruption.hpp"
 #include "fracsim/geometry/geometry_source.hpp"
 #include "fracsim/input_error.hpp"
 #include "fracsim/io/field_writer.hpp"
@@ -182,6 +183,7 @@ int runCommandLine(int argc, char* argv[], std::ostream& out, std::ostream& err)
       err << "fracsim: error: --xml=FILE is required (see fracsim --help)\n";
     return 2;
   }
+  installStopHandlers();
   try {
     return runDeck(deckPath, MPI_COMM_WORLD, out, quiet ? nullptr : &std::cerr,
                    isatty(fileno(stderr)) != 0);
@@ -193,6 +195,10 @@ int runCommandLine(int argc, char* argv[], std::ostream& out, std::ostream& err)
     if (root)
       err << "fracsim: the run failed: " << e.what() << "\n";
     return 4;
+  } catch (const Interrupted& e) {
+    if (root)
+      err << "\nfracsim: " << e.what() << "\n";
+    return 128 + e.signal();
   } catch (const std::exception& e) {
     // An internal error may strike one rank only: it speaks for itself and takes the others
     // down, which would otherwise wait for it in the next collective call.

@@ -315,6 +315,10 @@ gatherLink(int k, const Kokkos::View<int* [2], DeviceType>& nodes,
 
 } // namespace
 
+MPI_Comm LinkSystem::mpiComm() const {
+  return *Teuchos::rcp_dynamic_cast<const Teuchos::MpiComm<int>>(comm_, true)->getRawMpiComm();
+}
+
 double LinkSystem::internalForce(const Vector& d, Vector& force) const {
   TimedScope timed(runTimes_, RunTimes::Forces);
   gather(d);
@@ -618,9 +622,8 @@ std::vector<LinkSystem::Failure> LinkSystem::collectFailures() const {
   for (int r = 1; r < size; ++r)
     offsets[r] = offsets[r - 1] + perRank[r - 1];
   std::vector<double> all(static_cast<std::size_t>(offsets.back() + perRank.back()));
-  const auto mpi = Teuchos::rcp_dynamic_cast<const Teuchos::MpiComm<int>>(comm_);
   MPI_Allgatherv(local.data(), count, MPI_DOUBLE, all.data(), perRank.data(), offsets.data(),
-                 MPI_DOUBLE, *mpi->getRawMpiComm());
+                 MPI_DOUBLE, mpiComm());
   std::vector<Failure> failures;
   for (std::size_t i = 0; i + 2 < all.size(); i += 3)
     failures.push_back({static_cast<int>(all[i]), all[i + 1], all[i + 2]});

@@ -164,6 +164,7 @@ public:
         s.energy.kinetic = 0.5 * momentum.dot(halfVelocity);
       }
       s.write(n + 1, steps, next, internal);
+      s.stopIfAsked("Central Difference", n + 1, steps, next, internal);
       if (!std::isfinite(s.energy.stored))
         throw SolutionError("Central Difference: the solution became infinite or NaN at step " +
                             std::to_string(n + 1) + " (t = " + std::to_string(next) + " s)");

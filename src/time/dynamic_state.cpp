@@ -1,5 +1,6 @@
 #include "fracsim/time/dynamic_state.hpp"
 
+#include "fracsim/app/interruption.hpp"
 #include "fracsim/app/simulation.hpp"
 #include "fracsim/io/run_output.hpp"
 #include "fracsim/loads/conditions.hpp"
@@ -7,6 +8,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <csignal>
 #include <sstream>
 
 namespace fracsim {
@@ -99,13 +101,26 @@ bool DynamicState::isFieldStep(int step, int steps) const {
   return step % context.model.output.interval == 0 || step == steps;
 }
 
-void DynamicState::writeNow(double t, const Vector& internalForce) const {
-  // Step 0 of 0 is a field and a tracked step.
-  write(0, 0, t, internalForce);
+bool DynamicState::isTrackedStep(int step, int steps) const {
+  return step % context.model.output.trackedInterval == 0 || step == steps;
 }
 
-int DynamicState::advanceCutting(const std::string& scheme, int step, int steps, double t,
-                                 double h, const std::function<bool(double, double)>& advance,
+void DynamicState::stopIfAsked(const std::string& scheme, int step, int steps, double t,
+                               const Vector& internalForce) const {
+  const int signal = stopSignal(context.system.mpiComm(), step);
+  if (signal == 0)
+    return;
+  writeNow(t, internalForce, !isFieldStep(step, steps), !isTrackedStep(step, steps));
+  std::ostringstream message;
+  message << scheme << ": stopped by " << (signal == SIGINT ? "SIGINT" : "SIGTERM")
+          << " after step " << step << " of " << steps << " (t = " << t
+          << " s); the state there is the last output, and the outputs are kept in "
+          << context.model.output.directory << ".failed";
+  throw Interrupted(message.str(), signal);
+}
+
+int DynamicState::advanceCutting(const std::string& scheme, int step, int steps, double t, double h,
+                                 const std::function<bool(double, double)>& advance,
                                  const Vector& internalForce) {
   const int maxCuts = context.model.deck.sublist("Time Integrator").get<int>("Maximum Step Cuts");
   double reached = t;
@@ -127,9 +142,12 @@ int DynamicState::advanceCutting(const std::string& scheme, int step, int steps,
   const int taken = interval(t, h, 0);
   if (taken > 0)
     return taken;
-  // The state at `reached` is good: keep it unless step `step - 1` already wrote it.
-  if (reached > t || !isFieldStep(step - 1, steps))
+  // The state at `reached` is good: write what step `step - 1` did not already.
+  if (reached > t)
     writeNow(reached, internalForce);
+  else
+    writeNow(reached, internalForce, !isFieldStep(step - 1, steps),
+             !isTrackedStep(step - 1, steps));
   std::ostringstream message;
   message << scheme << ": step " << step << " (t = " << t + h << " s) did not converge";
   if (maxCuts > 0)
@@ -141,9 +159,14 @@ int DynamicState::advanceCutting(const std::string& scheme, int step, int steps,
 }
 
 void DynamicState::write(int step, int steps, double t, const Vector& internalForce) const {
+  writeNow(t, internalForce, isFieldStep(step, steps), isTrackedStep(step, steps));
+}
+
+void DynamicState::writeNow(double t, const Vector& internalForce, bool fields,
+                            bool tracked) const {
   StepState state;
-  state.fields = isFieldStep(step, steps);
-  state.tracked = step % context.model.output.trackedInterval == 0 || step == steps;
+  state.fields = fields;
+  state.tracked = tracked;
   if (!state.fields && !state.tracked)
     return;
   // A tracked-only step needs the displacements alone.

@@ -194,6 +194,7 @@ public:
                 << " s) did not converge; taken in " << taken << " sub-steps\n";
       }
       s.write(n + 1, steps, next, internal);
+      s.stopIfAsked("Energy Decaying", n + 1, steps, next, internal);
       c.progress.step(n + 1, next);
     }
     c.progress.finish();

@@ -193,13 +193,13 @@ void runNewmarkFamily(IntegratorContext& c, const NewmarkCoefficients& k,
               << " s) did not converge; taken in " << taken << " sub-steps\n";
     }
     s.write(n + 1, steps, next, internal);
+    s.stopIfAsked(scheme, n + 1, steps, next, internal);
     c.progress.step(n + 1, next);
   }
   c.progress.finish();
   if (root)
     c.log << "fracsim: " << scheme << ": " << totalIterations << " Newton iterations in " << steps
-          << " steps" << (cutSteps ? ", " + std::to_string(cutSteps) + " of them cut" : "")
-          << "\n";
+          << " steps" << (cutSteps ? ", " + std::to_string(cutSteps) + " of them cut" : "") << "\n";
 }
 
 } // namespace fracsim

@@ -3,6 +3,7 @@
 // n = Load Steps increments up to T = Final Time; each step is solved by Newton from the
 // previous equilibrium.
 
+#include "fracsim/app/interruption.hpp"
 #include "fracsim/app/simulation.hpp"
 #include "fracsim/io/parameters.hpp"
 #include "fracsim/io/progress.hpp"
@@ -16,6 +17,7 @@
 #include "fracsim/time/integrator.hpp"
 
 #include <cmath>
+#include <csignal>
 #include <ostream>
 #include <sstream>
 
@@ -112,6 +114,14 @@ public:
               << " s): " << report.iterations << " Newton iterations, ||r|| "
               << report.residualNorms.front() << " -> " << report.residualNorms.back() << " N\n";
       write(t);
+      if (const int signal = stopSignal(c.system.mpiComm(), k)) {
+        std::ostringstream message;
+        message << "Static: stopped by " << (signal == SIGINT ? "SIGINT" : "SIGTERM")
+                << " after load step " << k << " of " << steps << " (t = " << t
+                << " s); the state there is the last output, and the outputs are kept in "
+                << model.output.directory << ".failed";
+        throw Interrupted(message.str(), signal);
+      }
       c.progress.step(k, t);
     }
     c.progress.finish();

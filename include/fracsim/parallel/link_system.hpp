@@ -14,6 +14,7 @@
 #include "fracsim/physics/material.hpp"
 
 #include <Kokkos_Core.hpp>
+#include <mpi.h>
 
 #include <array>
 #include <memory>
@@ -79,6 +80,8 @@ public:
   const std::vector<int>& ownedLinks() const { return ownedLinks_; }
   /// The communicator.
   const Teuchos::RCP<const Comm>& comm() const { return comm_; }
+  /// The MPI communicator under comm().
+  MPI_Comm mpiComm() const;
 
   /// The owned entries of a per-global-dof array (3 per node), into `owned`.
   void scatterOwned(const std::vector<double>& global, Vector& owned) const;

@@ -53,9 +53,16 @@ public:
   /// steps, tracked rows at the tracked steps) from the current d, v, internal force and
   /// energy terms; nothing on other steps.
   void write(int step, int steps, double t, const Vector& internalForce) const;
-  /// Writes fields, energies and tracked rows at time t whatever the step (the last good state
-  /// of a run that cannot go on).
-  void writeNow(double t, const Vector& internalForce) const;
+  /// Whether step `step` of `steps` writes tracked rows.
+  bool isTrackedStep(int step, int steps) const;
+  /// Writes at time t the fields and energies (`fields`) and the tracked rows (`tracked`),
+  /// whatever the step: the last state of a run that stops.
+  void writeNow(double t, const Vector& internalForce, bool fields = true,
+                bool tracked = true) const;
+  /// After step `step` of `steps` (written as usual): when SIGINT or SIGTERM asked for a stop,
+  /// writes what that step did not and throws Interrupted naming `scheme` and the time.
+  void stopIfAsked(const std::string& scheme, int step, int steps, double t,
+                   const Vector& internalForce) const;
 
   /// 2 / omega_max for the lumped mass and K0, with omega_max^2 bounded from above by the
   /// Gershgorin bound of M^-1/2 K0 M^-1/2 over the free dofs (a guaranteed bound, exact for one
