@@ -15,6 +15,7 @@ add_library(fracsim_core SHARED
   io/histories.cpp
   io/input_deck.cpp
   io/output_directory.cpp
+  io/checkpoint.cpp
   io/crack_picture.cpp
   io/output_settings.cpp
   io/progress.cpp

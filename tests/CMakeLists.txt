@@ -53,6 +53,11 @@ add_test(NAME cli_interrupt
                  -DDECK=${PROJECT_SOURCE_DIR}/inputs/impulse_elastic.xml
                  -DWORK=${CMAKE_CURRENT_BINARY_DIR}/interrupt
                  -P ${CMAKE_CURRENT_SOURCE_DIR}/cli_interrupt.cmake)
+add_test(NAME cli_restart
+         COMMAND ${CMAKE_COMMAND} -DFRACSIM=$<TARGET_FILE:fracsim>
+                 -DDECK=${CMAKE_CURRENT_SOURCE_DIR}/regression/scabbing.xml
+                 -DWORK=${CMAKE_CURRENT_BINARY_DIR}/restart
+                 -P ${CMAKE_CURRENT_SOURCE_DIR}/cli_restart.cmake)
 add_test(NAME cli_two_ranks
          COMMAND ${CMAKE_COMMAND} -DFRACSIM=$<TARGET_FILE:fracsim> -DMPIEXEC=${MPIEXEC_EXECUTABLE}
                  -DDECK=${CMAKE_CURRENT_SOURCE_DIR}/data/small_deck.xml

@@ -3,6 +3,7 @@
 #include "fracsim/app/interruption.hpp"
 #include "fracsim/geometry/geometry_source.hpp"
 #include "fracsim/input_error.hpp"
+#include "fracsim/io/checkpoint.hpp"
 #include "fracsim/io/field_writer.hpp"
 #include "fracsim/io/histories.hpp"
 #include "fracsim/io/input_deck.hpp"
@@ -27,6 +28,7 @@
 #include <cstdio>
 #include <filesystem>
 #include <iostream>
+#include <memory>
 
 namespace fracsim {
 
@@ -87,7 +89,7 @@ int rankOf(MPI_Comm comm) {
 } // namespace
 
 int runDeck(const std::string& deckPath, MPI_Comm comm, std::ostream& log,
-            std::ostream* progressStream, bool inPlace) {
+            std::ostream* progressStream, bool inPlace, const std::string& restartPath) {
   const bool root = rankOf(comm) == 0;
   RunTimes times;
   times.start(RunTimes::SetUp);
@@ -103,6 +105,29 @@ int runDeck(const std::string& deckPath, MPI_Comm comm, std::ostream& log,
         << model.deck.sublist("Geometry").get<std::string>("Type") << " geometry, built in "
         << setUpSeconds << " s)\n";
 
+  // Checkpoints are central-difference ones so far; a restart must fit the deck's lattice.
+  const bool explicitScheme = model.time.type == "Central Difference";
+  if (model.output.checkpointInterval > 0 && !explicitScheme)
+    throw InputError(kDeckRoot +
+                     "/Output/Checkpoint Interval: only Central Difference writes "
+                     "checkpoints so far, not " +
+                     model.time.type);
+  std::unique_ptr<Checkpoint> restart;
+  if (!restartPath.empty()) {
+    if (!explicitScheme)
+      throw InputError("--restart: only Central Difference runs restart so far; the deck's "
+                       "Time Integrator/Type is " +
+                       model.time.type);
+    restart = std::make_unique<Checkpoint>(readCheckpoint(restartPath));
+    if (restart->numNodes != model.lattice.numNodes() ||
+        restart->numLinks != model.lattice.numLinks())
+      throw InputError("--restart: the checkpoint '" + restartPath + "' holds " +
+                       std::to_string(restart->numNodes) + " cells and " +
+                       std::to_string(restart->numLinks) + " links; the deck's lattice has " +
+                       std::to_string(model.lattice.numNodes()) + " and " +
+                       std::to_string(model.lattice.numLinks()));
+  }
+
   const auto teuchosComm = Teuchos::rcp(new Teuchos::MpiComm<int>(comm));
   const auto owner = coordinateBisection(model.lattice, teuchosComm->getSize());
   LinkSystem system(model.lattice, model.material, owner, teuchosComm);
@@ -115,6 +140,12 @@ int runDeck(const std::string& deckPath, MPI_Comm comm, std::ostream& log,
     writeDeckFile(model.deck, directory.file("deck.xml"));
   RunOutput output(model, directory, system.ownedNodes(), system.ownedLinks(), comm);
   output.setRunTimes(&times);
+  if (restart) {
+    const std::string previous = std::filesystem::path(restartPath).parent_path().string();
+    output.continueFrom(previous.empty() ? "." : previous, restart->time,
+                        model.output.interval * restart->dt,
+                        model.output.trackedInterval * restart->dt);
+  }
   const std::vector<char> intact(static_cast<std::size_t>(model.lattice.numLinks()), 0);
   const std::vector<double> never(intact.size(), 0.0);
   if (!integrator) {
@@ -129,7 +160,7 @@ int runDeck(const std::string& deckPath, MPI_Comm comm, std::ostream& log,
   }
   FractureState fracture(model, system);
   Progress progress(root ? progressStream : nullptr, inPlace);
-  IntegratorContext context{model, system, output, fracture, log, progress};
+  IntegratorContext context{model, system, output, fracture, log, progress, restart.get()};
   times.stop();
   integrator->run(context);
   output.finish(fracture.broken(), fracture.breakTime());
@@ -149,11 +180,15 @@ int runCommandLine(int argc, char* argv[], std::ostream& out, std::ostream& err)
                    "between rigid Voronoi cells.\nUsage: fracsim --xml=DECK.xml");
   std::string deckPath;
   bool printDefaults = false, quiet = false;
+  std::string restartPath;
   std::string format = "text";
   cli.setOption("xml", &deckPath, "the input deck, a Teuchos XML parameter list (required)");
   cli.setOption("print-defaults", "no-print-defaults", &printDefaults,
                 "print every valid parameter with its default and documentation, then exit");
   cli.setOption("format", &format, "format of --print-defaults: text or markdown");
+  cli.setOption("restart", &restartPath,
+                "continue the run of the deck from this checkpoint.h5 (written every "
+                "Output/Checkpoint Interval steps, and when SIGINT or SIGTERM stops a run)");
   cli.setOption("quiet", "no-quiet", &quiet,
                 "no progress report (steps, simulated time, steps per second, time left) on "
                 "standard error");
@@ -186,7 +221,7 @@ int runCommandLine(int argc, char* argv[], std::ostream& out, std::ostream& err)
   installStopHandlers();
   try {
     return runDeck(deckPath, MPI_COMM_WORLD, out, quiet ? nullptr : &std::cerr,
-                   isatty(fileno(stderr)) != 0);
+                   isatty(fileno(stderr)) != 0, restartPath);
   } catch (const InputError& e) {
     if (root)
       err << "fracsim: error: " << e.what() << "\n";

@@ -2,7 +2,10 @@
 
 #include "fracsim/input_error.hpp"
 
+#include <cmath>
 #include <cstdio>
+#include <cstdlib>
+#include <sstream>
 
 namespace fracsim {
 
@@ -27,6 +30,34 @@ void CsvFile::row(const std::vector<double>& values) {
   out_ << '\n' << std::flush;
 }
 
+std::vector<double> CsvFile::copyRows(const std::string& previous, double until, double period) {
+  std::vector<double> first;
+  if (!active_)
+    return first;
+  std::ifstream in(previous);
+  if (!in)
+    throw InputError("cannot read '" + previous + "', the history the restart continues");
+  std::string line;
+  std::getline(in, line); // the header, written already
+  // Rows are in time order; the last kept is the checkpoint's own step.
+  const double limit = until + 1e-9 * std::abs(until);
+  while (std::getline(in, line)) {
+    const double t = std::strtod(line.c_str(), nullptr);
+    if (t > limit)
+      break;
+    if (period > 0.0 && std::abs(t / period - std::round(t / period)) > 1e-6)
+      continue;
+    if (first.empty()) {
+      std::stringstream fields(line);
+      for (std::string field; std::getline(fields, field, ',');)
+        first.push_back(std::strtod(field.c_str(), nullptr));
+    }
+    out_ << line << '\n';
+  }
+  out_ << std::flush;
+  return first;
+}
+
 EnergyHistory::EnergyHistory(const std::string& path, bool active)
     : file_(path,
             "time,kinetic,stored,contact,external_work,damping,fracture,numerical,balance_error",
@@ -41,6 +72,14 @@ void EnergyHistory::write(double time, const EnergyTerms& e) {
                          e.externalWork - initialEnergy_;
   file_.row({time, e.kinetic, e.stored, e.contact, e.externalWork, e.damping, e.fracture,
              e.numerical, balance});
+}
+
+void EnergyHistory::continueFrom(const std::string& previous, double until, double period) {
+  const auto first = file_.copyRows(previous, until, period);
+  if (first.size() >= 4) {
+    initialEnergy_ = first[1] + first[2] + first[3]; // kinetic + stored + contact
+    first_ = false;
+  }
 }
 
 TrackedHistory::TrackedHistory(const std::string& path, bool active)

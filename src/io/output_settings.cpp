@@ -17,6 +17,11 @@ Teuchos::ParameterList outputValidParameters() {
              "Steps between two tracked.csv rows in dynamic runs (0: the Interval); a small one "
              "samples the tracked nodes finely without the cost of field outputs",
              closed(0, 2.0e9));
+  declareInt(list, "Checkpoint Interval", 0,
+             "Steps between two checkpoints (checkpoint.h5 in the results folder, the whole "
+             "state, for fracsim --restart); 0: only when SIGINT or SIGTERM stops the run. "
+             "Central Difference only, so far",
+             closed(0, 2.0e9));
   declareIntArray(list, "Tracked Nodes", {},
                   "Node ids whose displacements go to tracked.csv at every output step",
                   nonNegative());
@@ -45,6 +50,7 @@ OutputSettings readOutputSettings(const Teuchos::ParameterList& list, const Latt
   OutputSettings settings{list.get<std::string>("Directory"),
                           interval,
                           trackedInterval > 0 ? trackedInterval : interval,
+                          list.get<int>("Checkpoint Interval"),
                           intArray(list, "Tracked Nodes"),
                           doubleArray(list, "Snapshot Times"),
                           {},

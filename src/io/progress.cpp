@@ -14,13 +14,17 @@ void Progress::start(long steps, double finalTime) {
   steps_ = steps;
   finalTime_ = finalTime;
   done_ = 0;
+  first_ = -1;
   time_ = 0.0;
   started_ = reported_ = std::chrono::steady_clock::now();
   active_ = stream_ != nullptr;
 }
 
 void Progress::step(long step, double t) {
-  // Counted also when quiet: the run-time report divides by it.
+  // Counted also when quiet: the run-time report divides by it. A restarted run's first step
+  // is not step 1.
+  if (first_ < 0)
+    first_ = step - 1;
   done_ = step;
   time_ = t;
   if (!active_)
@@ -42,7 +46,7 @@ void Progress::finish() {
 void Progress::report(bool last) {
   const double elapsed =
       std::chrono::duration<double>(std::chrono::steady_clock::now() - started_).count();
-  const double rate = elapsed > 0.0 ? done_ / elapsed : 0.0;
+  const double rate = elapsed > 0.0 ? stepsTaken() / elapsed : 0.0;
   const double left = rate > 0.0 ? (steps_ - done_) / rate : 0.0;
   char line[160];
   std::snprintf(line, sizeof line,

@@ -7,6 +7,9 @@
 
 #include <algorithm>
 #include <cstdio>
+#include <filesystem>
+#include <fstream>
+#include <iterator>
 
 namespace fracsim {
 
@@ -84,6 +87,44 @@ RunOutput::RunOutput(const Model& model, const OutputDirectory& directory,
 }
 
 RunOutput::~RunOutput() = default;
+
+std::string RunOutput::path(const std::string& name) const {
+  return impl_->outputDirectory.file(name);
+}
+
+void RunOutput::continueFrom(const std::string& previous, double until, double fieldPeriod,
+                             double trackedPeriod) {
+  Impl& s = *impl_;
+  namespace fs = std::filesystem;
+  const fs::path from(previous);
+  s.energy.continueFrom((from / "energy.csv").string(), until, fieldPeriod);
+  s.tracked.continueFrom((from / "tracked.csv").string(), until, trackedPeriod);
+  if (s.forceDisplacement)
+    s.forceDisplacement->copyRows((from / "force_displacement.csv").string(), until, fieldPeriod);
+  // The pictures the previous run drew before the restart time are the restarted run's too.
+  const auto& snapshots = s.model.output.snapshotTimes;
+  while (s.nextSnapshot < snapshots.size() && snapshots[s.nextSnapshot] <= until) {
+    char name[64];
+    std::snprintf(name, sizeof name, "cracks_%gus.png", snapshots[s.nextSnapshot] * 1e6);
+    if (!fs::exists(from / name))
+      break;
+    if (s.rank == 0)
+      fs::copy_file(from / name, s.outputDirectory.file(name),
+                    fs::copy_options::overwrite_existing);
+    ++s.nextSnapshot;
+  }
+  if (s.rank == 0 && fs::exists(from / "fields.h5")) {
+    fs::copy_file(from / "fields.h5", s.outputDirectory.file("fields_until_restart.h5"),
+                  fs::copy_options::overwrite_existing);
+    std::ifstream in(from / "fields.xdmf");
+    std::string xdmf((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+    for (std::size_t at = xdmf.find("fields.h5:"); at != std::string::npos;
+         at = xdmf.find("fields.h5:", at + 1))
+      xdmf.replace(at, 9, "fields_until_restart.h5");
+    std::ofstream(s.outputDirectory.file("fields_until_restart.xdmf")) << xdmf;
+  }
+  MPI_Barrier(s.comm);
+}
 
 void RunOutput::setRunTimes(RunTimes* times) {
   impl_->times = times;

@@ -4,7 +4,9 @@
 #include "fracsim/physics/polygon_contact.hpp"
 
 #include <Teuchos_CommHelpers.hpp>
+#include <Teuchos_DefaultMpiComm.hpp>
 #include <Teuchos_OrdinalTraits.hpp>
+#include <mpi.h>
 
 #include <algorithm>
 #include <cmath>
@@ -116,6 +118,7 @@ void ContactSystem::setBrokenLinks(const std::vector<char>& broken) {
   }
   // Every cell is on the surface (surface index = node id): the newly broken links' cells,
   // adjacent by construction, become candidates; nothing else changes.
+  const auto listed = static_cast<std::ptrdiff_t>(candidates_.size());
   for (std::size_t k = 0; k < broken.size(); ++k) {
     if (!broken[k] || brokenLink_[k])
       continue;
@@ -131,6 +134,11 @@ void ContactSystem::setBrokenLinks(const std::vector<char>& broken) {
     candidate.coupled = true;
     candidates_.push_back(candidate);
   }
+  // Candidates stay in pair order, whatever the listing and the breaks before: the forces are
+  // summed in that order, so a restarted run sums them as the run it continues.
+  std::sort(candidates_.begin() + listed, candidates_.end(), candidateOrder);
+  std::inplace_merge(candidates_.begin(), candidates_.begin() + listed, candidates_.end(),
+                     candidateOrder);
   brokenLink_ = broken;
 }
 
@@ -233,6 +241,7 @@ void ContactSystem::listCandidates() {
         }
       }
   }
+  std::sort(candidates_.begin(), candidates_.end(), candidateOrder);
   listed_ = trial_;
   moved_.assign(static_cast<std::size_t>(n), 0.0);
   candidatesStale_ = false;
@@ -421,6 +430,59 @@ void ContactSystem::commit() {
       committedSlip_[key(pair.a, pair.b)] = pair.slip;
   committedPotential_ = potential_;
   dissipated_ += lastDissipation_;
+}
+
+void ContactSystem::committedSlips(std::vector<std::uint64_t>& pairs,
+                                   std::vector<double>& slips) const {
+  std::vector<std::uint64_t> localPairs;
+  std::vector<double> localSlips;
+  for (const auto& [pair, slip] : committedSlip_) {
+    localPairs.push_back(pair);
+    localSlips.push_back(slip);
+  }
+  const auto mpi =
+      Teuchos::rcp_dynamic_cast<const Teuchos::MpiComm<int>>(ownedMap_->getComm(), true);
+  const MPI_Comm comm = *mpi->getRawMpiComm();
+  int size = 1;
+  MPI_Comm_size(comm, &size);
+  const int count = static_cast<int>(localPairs.size());
+  std::vector<int> counts(static_cast<std::size_t>(size)),
+      offsets(static_cast<std::size_t>(size), 0);
+  MPI_Allgather(&count, 1, MPI_INT, counts.data(), 1, MPI_INT, comm);
+  for (int r = 1; r < size; ++r)
+    offsets[r] = offsets[r - 1] + counts[r - 1];
+  const int total = offsets.back() + counts.back();
+  std::vector<std::uint64_t> allPairs(static_cast<std::size_t>(total));
+  std::vector<double> allSlips(static_cast<std::size_t>(total));
+  MPI_Allgatherv(localPairs.data(), count, MPI_UINT64_T, allPairs.data(), counts.data(),
+                 offsets.data(), MPI_UINT64_T, comm);
+  MPI_Allgatherv(localSlips.data(), count, MPI_DOUBLE, allSlips.data(), counts.data(),
+                 offsets.data(), MPI_DOUBLE, comm);
+  std::vector<std::size_t> order(allPairs.size());
+  for (std::size_t k = 0; k < order.size(); ++k)
+    order[k] = k;
+  std::sort(order.begin(), order.end(),
+            [&](std::size_t a, std::size_t b) { return allPairs[a] < allPairs[b]; });
+  pairs.clear();
+  slips.clear();
+  for (std::size_t k : order) {
+    pairs.push_back(allPairs[k]);
+    slips.push_back(allSlips[k]);
+  }
+}
+
+void ContactSystem::restore(const std::vector<std::uint64_t>& pairs,
+                            const std::vector<double>& slips, double potential, double dissipated,
+                            const std::vector<double>& displacement) {
+  committedSlip_.clear();
+  for (std::size_t k = 0; k < pairs.size(); ++k)
+    committedSlip_[pairs[k]] = slips[k];
+  committedPotential_ = potential;
+  dissipated_ = dissipated;
+  committed_.assign(3 * surface_.size(), 0.0);
+  for (std::size_t i = 0; i < surface_.size(); ++i)
+    for (int k = 0; k < 3; ++k)
+      committed_[3 * i + k] = displacement[3 * static_cast<std::size_t>(surface_[i]) + k];
 }
 
 } // namespace fracsim

@@ -245,6 +245,18 @@ void LinkSystem::scatterOwned(const std::vector<double>& global, Vector& owned) 
       view(3 * i + k, 0) = global[3 * static_cast<std::size_t>(ownedNodes_[i]) + k];
 }
 
+std::vector<double> LinkSystem::gatherGlobal(const Vector& owned) const {
+  std::vector<double> global(3 * static_cast<std::size_t>(lattice_.numNodes()), 0.0);
+  const auto view = owned.getLocalViewHost(Tpetra::Access::ReadOnly);
+  for (std::size_t i = 0; i < ownedNodes_.size(); ++i)
+    for (int k = 0; k < 3; ++k)
+      global[3 * static_cast<std::size_t>(ownedNodes_[i]) + k] = view(3 * i + k, 0);
+  // Every entry has one owner: the sum over ranks is the gather.
+  MPI_Allreduce(MPI_IN_PLACE, global.data(), static_cast<int>(global.size()), MPI_DOUBLE, MPI_SUM,
+                mpiComm());
+  return global;
+}
+
 Teuchos::RCP<CrsMatrix> LinkSystem::createMatrix() const {
   auto matrix = Teuchos::rcp(new CrsMatrix(graph_));
   matrix->fillComplete();

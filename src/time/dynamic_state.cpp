@@ -107,15 +107,22 @@ bool DynamicState::isTrackedStep(int step, int steps) const {
 
 void DynamicState::stopIfAsked(const std::string& scheme, int step, int steps, double t,
                                const Vector& internalForce) const {
-  const int signal = stopSignal(context.system.mpiComm(), step);
-  if (signal == 0)
-    return;
+  if (const int signal = stopRequested(step))
+    stop(scheme, signal, step, steps, t, internalForce);
+}
+
+int DynamicState::stopRequested(int step) const {
+  return stopSignal(context.system.mpiComm(), step);
+}
+
+void DynamicState::stop(const std::string& scheme, int signal, int step, int steps, double t,
+                        const Vector& internalForce, const std::string& more) const {
   writeNow(t, internalForce, !isFieldStep(step, steps), !isTrackedStep(step, steps));
   std::ostringstream message;
   message << scheme << ": stopped by " << (signal == SIGINT ? "SIGINT" : "SIGTERM")
           << " after step " << step << " of " << steps << " (t = " << t
           << " s); the state there is the last output, and the outputs are kept in "
-          << context.model.output.directory << ".failed";
+          << context.model.output.directory << ".failed" << more;
   throw Interrupted(message.str(), signal);
 }
 

@@ -51,4 +51,12 @@ int FractureState::apply(const std::vector<LinkSystem::Failure>& failures, doubl
   return count;
 }
 
+void FractureState::restore(const std::vector<char>& broken, const std::vector<double>& breakTime,
+                            double energy) {
+  broken_ = broken;
+  breakTime_ = breakTime;
+  energy_ = energy;
+  system_.setBrokenLinks(broken_);
+}
+
 } // namespace fracsim

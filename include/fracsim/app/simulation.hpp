@@ -38,8 +38,10 @@ Model setUpModel(Teuchos::ParameterList deck, const std::string& deckDirectory);
 /// Reads, validates and runs the deck at `deckPath`; writes into the Output/Directory only when
 /// everything succeeded. Returns the process exit status. Collective over `comm`. Rank 0 reports
 /// the steps on `progress` when it is given, rewriting one line when `inPlace` (a terminal).
+/// With `restartPath`, continues from that checkpoint of the same deck.
 int runDeck(const std::string& deckPath, MPI_Comm comm, std::ostream& log,
-            std::ostream* progress = nullptr, bool inPlace = false);
+            std::ostream* progress = nullptr, bool inPlace = false,
+            const std::string& restartPath = "");
 
 /// The fracsim command line (--xml, --print-defaults, --help); returns the exit status.
 /// MPI must be initialised.

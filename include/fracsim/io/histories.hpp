@@ -17,6 +17,11 @@ public:
   CsvFile(const std::string& path, const std::string& header, bool active);
   /// Appends a row of numbers written with 17 significant digits.
   void row(const std::vector<double>& values);
+  /// Appends the rows of the CSV file `previous` (same columns) up to time `until` (first
+  /// column) [s] whose time is a multiple of `period` [s] (0: every row): a restarted run
+  /// continues the history of the run it restarts, without the extra row a stopped run wrote.
+  /// Returns the first row copied (empty when none).
+  std::vector<double> copyRows(const std::string& previous, double until, double period);
 
 private:
   std::ofstream out_;
@@ -42,6 +47,9 @@ public:
   /// kinetic + stored + contact + damping + fracture + numerical - external_work - E0,
   /// with E0 the kinetic + stored + contact energy of the first row.
   void write(double time, const EnergyTerms& terms);
+  /// Continues the energy.csv of the run a restart continues, up to time `until`: its rows, and
+  /// its first row's energy as E0 of the balance.
+  void continueFrom(const std::string& previous, double until, double period);
 
 private:
   CsvFile file_;
@@ -55,6 +63,10 @@ public:
   TrackedHistory(const std::string& path, bool active);
   /// Appends the row of one node.
   void write(double time, int node, double u, double v, double psi);
+  /// Continues the tracked.csv of the run a restart continues, up to time `until` [s].
+  void continueFrom(const std::string& previous, double until, double period) {
+    file_.copyRows(previous, until, period);
+  }
 
 private:
   CsvFile file_;

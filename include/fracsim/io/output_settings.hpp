@@ -15,6 +15,7 @@ struct OutputSettings {
   std::string directory;                   ///< results folder, relative to the working directory
   int interval = 100;                      ///< steps between field outputs
   int trackedInterval = 100;               ///< steps between tracked.csv rows in dynamic runs
+  int checkpointInterval = 0;              ///< steps between checkpoints (0: only when stopped)
   std::vector<int> trackedNodes;           ///< node ids written to tracked.csv
   std::vector<double> snapshotTimes;       ///< times of crack-pattern pictures [s]
   std::vector<int> forceDisplacementNodes; ///< the region of force_displacement.csv (empty: none)

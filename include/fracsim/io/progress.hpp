@@ -22,8 +22,8 @@ public:
   void step(long step, double t);
   /// Ends the phase: a last report, and the line ends.
   void finish();
-  /// The last step reported.
-  long stepsTaken() const { return done_; }
+  /// The steps taken since start() (after a restart, not those before it).
+  long stepsTaken() const { return first_ < 0 ? 0 : done_ - first_; }
 
 private:
   /// Writes the current state.
@@ -32,7 +32,7 @@ private:
   std::ostream* stream_;
   bool inPlace_;
   double interval_;
-  long steps_ = 0, done_ = 0;
+  long steps_ = 0, done_ = 0, first_ = -1; ///< first_: the step before the first reported
   double finalTime_ = 0.0, time_ = 0.0;
   std::chrono::steady_clock::time_point started_, reported_;
   bool active_ = false;

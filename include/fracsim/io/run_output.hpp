@@ -45,6 +45,16 @@ public:
   /// Charges the writing to `times` from now on (null: not timed).
   void setRunTimes(RunTimes* times);
 
+  /// Starts from the outputs of the run a restart continues, in `previous`, up to time `until`
+  /// [s]: its energy, tracked and force-displacement rows at the output steps (every
+  /// `fieldPeriod` and `trackedPeriod` seconds), its crack pictures, and its fields as
+  /// fields_until_restart.h5 and .xdmf (rank 0 copies; collective).
+  void continueFrom(const std::string& previous, double until, double fieldPeriod,
+                    double trackedPeriod);
+
+  /// The path of file `name` in the run's results folder.
+  std::string path(const std::string& name) const;
+
   /// Writes links.csv: which links broke and when (break times per global link, ignored for
   /// intact links).
   void finish(const std::vector<char>& broken, const std::vector<double>& breakTime);

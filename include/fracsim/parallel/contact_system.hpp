@@ -68,6 +68,17 @@ public:
   /// Accepts the friction state of the last addForce() and books its slip dissipation.
   void commit();
 
+  /// The committed friction slips of every rank's pairs, by pair key, in key order
+  /// (collective): what a checkpoint keeps.
+  void committedSlips(std::vector<std::uint64_t>& pairs, std::vector<double>& slips) const;
+  /// The committed potential and the slip dissipation so far [J].
+  double committedPotential() const { return committedPotential_; }
+  double dissipated() const { return dissipated_; }
+  /// Takes back a checkpointed state: the committed slips and energies, and the committed
+  /// displacements of the surface cells from `displacement` (3 per global node).
+  void restore(const std::vector<std::uint64_t>& pairs, const std::vector<double>& slips,
+               double potential, double dissipated, const std::vector<double>& displacement);
+
   /// Contact potential (penalty and friction springs) of the last addForce() [J] (collective).
   double potential() const { return potential_; }
   /// Potential of the last commit() plus all the slip dissipation committed so far: the
@@ -104,6 +115,10 @@ private:
     /// the two cells' vertices moved less than that in all, the pair cannot touch.
     double gap = -1.0;
   };
+  /// The order candidates are kept in: by surface index of the first cell, then the second.
+  static bool candidateOrder(const Candidate& x, const Candidate& y) {
+    return x.i < y.i || (x.i == y.i && x.j < y.j);
+  }
   /// Lists the candidate pairs from the current centres (Verlet list with a skin).
   void listCandidates();
   /// The force of a candidate pair at the trial state; keeps it when the cells touch, and sums

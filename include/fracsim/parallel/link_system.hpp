@@ -53,6 +53,7 @@ public:
   RunTimes* runTimes() const { return runTimes_; }
   /// The contact, or null when it is off.
   const ContactSystem* contact() const { return contact_.get(); }
+  ContactSystem* contact() { return contact_.get(); }
   /// Accepts the contact's friction state at the last force evaluation: schemes call it once
   /// per step, after evaluating the forces at the accepted state.
   void commitContact();
@@ -85,6 +86,8 @@ public:
 
   /// The owned entries of a per-global-dof array (3 per node), into `owned`.
   void scatterOwned(const std::vector<double>& global, Vector& owned) const;
+  /// The whole of an owned vector, 3 values per global node, on every rank (collective).
+  std::vector<double> gatherGlobal(const Vector& owned) const;
 
   /// A new matrix on the fixed Jacobian graph (owned rows, overlap columns).
   Teuchos::RCP<CrsMatrix> createMatrix() const;

@@ -63,6 +63,12 @@ public:
   /// writes what that step did not and throws Interrupted naming `scheme` and the time.
   void stopIfAsked(const std::string& scheme, int step, int steps, double t,
                    const Vector& internalForce) const;
+  /// The signal that asked to stop after step `step` (collective: every rank, every step), or 0.
+  int stopRequested(int step) const;
+  /// Stops after step `step`: writes what that step did not, then throws Interrupted naming
+  /// `scheme`, the signal and the time, followed by `more`.
+  [[noreturn]] void stop(const std::string& scheme, int signal, int step, int steps, double t,
+                         const Vector& internalForce, const std::string& more = "") const;
 
   /// 2 / omega_max for the lumped mass and K0, with omega_max^2 bounded from above by the
   /// Gershgorin bound of M^-1/2 K0 M^-1/2 over the free dofs (a guaranteed bound, exact for one

@@ -38,6 +38,9 @@ public:
   const std::vector<double>& breakTime() const { return breakTime_; }
   /// Energy stored in the links when they broke [J].
   double energy() const { return energy_; }
+  /// Takes back a checkpointed state: broken flags, break times and fracture energy.
+  void restore(const std::vector<char>& broken, const std::vector<double>& breakTime,
+               double energy);
   /// The cap of breaks before a re-solve (implicit and static schemes).
   int maxBreaksPerSolve() const { return maxBreaksPerSolve_; }
 

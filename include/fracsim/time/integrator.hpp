@@ -9,6 +9,8 @@
 
 namespace fracsim {
 
+struct Checkpoint;
+
 struct Model;
 class FractureState;
 class LinkSystem;
@@ -30,6 +32,7 @@ struct IntegratorContext {
   FractureState& fracture; ///< broken links; schemes break links through it
   std::ostream& log;       ///< what the run does, line by line (rank 0 writes)
   Progress& progress;      ///< steps taken, on standard error (schemes report every step)
+  const Checkpoint* restart = nullptr; ///< the state to continue from (--restart), or null
 };
 
 /// A time-stepping scheme.

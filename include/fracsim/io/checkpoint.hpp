@@ -1,0 +1,40 @@
+#pragma once
+// Checkpoints: the complete state of a central-difference run after a step, in global
+// numbering (so a run may restart on another number of ranks), in an HDF5 file written
+// atomically (a temporary file, then a rename). `fracsim --restart=FILE` continues from one.
+
+#include <cstdint>
+#include <string>
+#include <vector>
+
+namespace fracsim {
+
+/// The state a central-difference run needs to go on exactly as if it had not stopped.
+struct Checkpoint {
+  int step = 0;      ///< steps taken
+  int steps = 0;     ///< steps of the whole run
+  double time = 0.0; ///< t after `step` steps [s]
+  double dt = 0.0;   ///< the run's time step [s]
+  int numNodes = 0;  ///< of the lattice the state belongs to
+  int numLinks = 0;
+  std::vector<double> displacement; ///< d_n, 3 per node [m, m, rad]
+  std::vector<double> halfVelocity; ///< v_{n+1/2}, 3 per node
+  std::vector<double> external;     ///< F_ext(t_n), 3 per node
+  std::vector<double> reaction;     ///< support reactions at t_n, 3 per node
+  std::vector<char> linkBroken;     ///< per link
+  std::vector<double> breakTime;    ///< per link [s]
+  double fractureEnergy = 0.0;      ///< [J]
+  double externalWork = 0.0, damping = 0.0, numerical = 0.0; ///< energy accumulators [J]
+  std::vector<std::uint64_t> slipPairs; ///< contact pairs with a committed friction slip
+  std::vector<double> slips;            ///< their slips [m]
+  double contactPotential = 0.0, contactDissipated = 0.0; ///< committed contact energies [J]
+};
+
+/// Writes `checkpoint` to `path` (one process: rank 0), through `path`.tmp and a rename, so
+/// that a crash while writing leaves the previous checkpoint whole.
+void writeCheckpoint(const std::string& path, const Checkpoint& checkpoint);
+
+/// Reads a checkpoint; InputError naming the file when it cannot be read or is not one.
+Checkpoint readCheckpoint(const std::string& path);
+
+} // namespace fracsim

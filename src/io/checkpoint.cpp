@@ -1,0 +1,128 @@
+#include "fracsim/io/checkpoint.hpp"
+
+#include "fracsim/input_error.hpp"
+
+#include <hdf5.h>
+
+#include <cstdio>
+#include <filesystem>
+
+namespace fracsim {
+
+namespace {
+
+void writeArray(hid_t file, const char* name, hid_t type, const void* data, std::size_t count) {
+  const hsize_t size = count;
+  const hid_t space = H5Screate_simple(1, &size, nullptr);
+  const hid_t set = H5Dcreate2(file, name, type, space, H5P_DEFAULT, H5P_DEFAULT, H5P_DEFAULT);
+  if (set < 0 || (count > 0 && H5Dwrite(set, type, H5S_ALL, H5S_ALL, H5P_DEFAULT, data) < 0))
+    throw std::runtime_error(std::string("checkpoint: cannot write ") + name);
+  H5Dclose(set);
+  H5Sclose(space);
+}
+
+void writeScalar(hid_t file, const char* name, double value) {
+  writeArray(file, name, H5T_NATIVE_DOUBLE, &value, 1);
+}
+
+template <class T>
+std::vector<T> readArray(hid_t file, const char* name, hid_t type, const std::string& path) {
+  const hid_t set = H5Dopen2(file, name, H5P_DEFAULT);
+  if (set < 0)
+    throw InputError("checkpoint '" + path + "': no dataset " + name);
+  const hid_t space = H5Dget_space(set);
+  std::vector<T> values(static_cast<std::size_t>(H5Sget_simple_extent_npoints(space)));
+  if (!values.empty() && H5Dread(set, type, H5S_ALL, H5S_ALL, H5P_DEFAULT, values.data()) < 0)
+    throw InputError("checkpoint '" + path + "': cannot read " + name);
+  H5Sclose(space);
+  H5Dclose(set);
+  return values;
+}
+
+double readScalar(hid_t file, const char* name, const std::string& path) {
+  const auto values = readArray<double>(file, name, H5T_NATIVE_DOUBLE, path);
+  if (values.size() != 1)
+    throw InputError("checkpoint '" + path + "': " + name + " is not a number");
+  return values[0];
+}
+
+} // namespace
+
+void writeCheckpoint(const std::string& path, const Checkpoint& c) {
+  const std::string temporary = path + ".tmp";
+  const hid_t file = H5Fcreate(temporary.c_str(), H5F_ACC_TRUNC, H5P_DEFAULT, H5P_DEFAULT);
+  if (file < 0)
+    throw std::runtime_error("cannot write the checkpoint '" + temporary + "'");
+  writeScalar(file, "step", c.step);
+  writeScalar(file, "steps", c.steps);
+  writeScalar(file, "time", c.time);
+  writeScalar(file, "dt", c.dt);
+  writeScalar(file, "num_nodes", c.numNodes);
+  writeScalar(file, "num_links", c.numLinks);
+  writeArray(file, "displacement", H5T_NATIVE_DOUBLE, c.displacement.data(), c.displacement.size());
+  writeArray(file, "half_velocity", H5T_NATIVE_DOUBLE, c.halfVelocity.data(),
+             c.halfVelocity.size());
+  writeArray(file, "external_force", H5T_NATIVE_DOUBLE, c.external.data(), c.external.size());
+  writeArray(file, "reaction", H5T_NATIVE_DOUBLE, c.reaction.data(), c.reaction.size());
+  writeArray(file, "link_broken", H5T_NATIVE_CHAR, c.linkBroken.data(), c.linkBroken.size());
+  writeArray(file, "break_time", H5T_NATIVE_DOUBLE, c.breakTime.data(), c.breakTime.size());
+  writeScalar(file, "fracture_energy", c.fractureEnergy);
+  writeScalar(file, "external_work", c.externalWork);
+  writeScalar(file, "damping", c.damping);
+  writeScalar(file, "numerical", c.numerical);
+  writeArray(file, "contact_slip_pairs", H5T_NATIVE_UINT64, c.slipPairs.data(), c.slipPairs.size());
+  writeArray(file, "contact_slips", H5T_NATIVE_DOUBLE, c.slips.data(), c.slips.size());
+  writeScalar(file, "contact_potential", c.contactPotential);
+  writeScalar(file, "contact_dissipated", c.contactDissipated);
+  H5Fclose(file);
+  std::filesystem::rename(temporary, path);
+}
+
+Checkpoint readCheckpoint(const std::string& path) {
+  if (!std::filesystem::is_regular_file(path))
+    throw InputError("--restart: cannot read the checkpoint '" + path + "'");
+  // HDF5 prints its own error stack on failures; the message below says what matters.
+  H5E_auto2_t handler = nullptr;
+  void* data = nullptr;
+  H5Eget_auto2(H5E_DEFAULT, &handler, &data);
+  H5Eset_auto2(H5E_DEFAULT, nullptr, nullptr);
+  const hid_t file = H5Fopen(path.c_str(), H5F_ACC_RDONLY, H5P_DEFAULT);
+  H5Eset_auto2(H5E_DEFAULT, handler, data);
+  if (file < 0)
+    throw InputError("--restart: '" + path + "' is not an HDF5 checkpoint");
+  Checkpoint c;
+  try {
+    c.step = static_cast<int>(readScalar(file, "step", path));
+    c.steps = static_cast<int>(readScalar(file, "steps", path));
+    c.time = readScalar(file, "time", path);
+    c.dt = readScalar(file, "dt", path);
+    c.numNodes = static_cast<int>(readScalar(file, "num_nodes", path));
+    c.numLinks = static_cast<int>(readScalar(file, "num_links", path));
+    c.displacement = readArray<double>(file, "displacement", H5T_NATIVE_DOUBLE, path);
+    c.halfVelocity = readArray<double>(file, "half_velocity", H5T_NATIVE_DOUBLE, path);
+    c.external = readArray<double>(file, "external_force", H5T_NATIVE_DOUBLE, path);
+    c.reaction = readArray<double>(file, "reaction", H5T_NATIVE_DOUBLE, path);
+    c.linkBroken = readArray<char>(file, "link_broken", H5T_NATIVE_CHAR, path);
+    c.breakTime = readArray<double>(file, "break_time", H5T_NATIVE_DOUBLE, path);
+    c.fractureEnergy = readScalar(file, "fracture_energy", path);
+    c.externalWork = readScalar(file, "external_work", path);
+    c.damping = readScalar(file, "damping", path);
+    c.numerical = readScalar(file, "numerical", path);
+    c.slipPairs = readArray<std::uint64_t>(file, "contact_slip_pairs", H5T_NATIVE_UINT64, path);
+    c.slips = readArray<double>(file, "contact_slips", H5T_NATIVE_DOUBLE, path);
+    c.contactPotential = readScalar(file, "contact_potential", path);
+    c.contactDissipated = readScalar(file, "contact_dissipated", path);
+  } catch (...) {
+    H5Fclose(file);
+    throw;
+  }
+  H5Fclose(file);
+  const std::size_t dofs = 3 * static_cast<std::size_t>(c.numNodes);
+  if (c.displacement.size() != dofs || c.halfVelocity.size() != dofs || c.external.size() != dofs ||
+      c.reaction.size() != dofs || c.linkBroken.size() != static_cast<std::size_t>(c.numLinks) ||
+      c.breakTime.size() != c.linkBroken.size() || c.slipPairs.size() != c.slips.size())
+    throw InputError("--restart: the checkpoint '" + path + "' is inconsistent");
+  return c;
+}
+
+} // namespace fracsim
