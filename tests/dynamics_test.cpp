@@ -330,12 +330,8 @@ TEST(CentralDifference, StableJustBelowTheCriticalStepAndRefusedJustAbove) {
 
 namespace {
 
-/// The link whirling about a pinned node: node 0 pinned (u, v), node 1 launched sideways at
-/// 30 m/s on a 1 cm link: it turns by several radians while stretching and bending.
-std::vector<std::vector<double>> whirl(const std::string& integrator, const std::string& name) {
-  const fs::path dir = scratch("whirl_" + name);
-  writeTwoNodes(dir, 0.02, 1e-7, 0.002);
-  const std::string conditions = R"xml(  <ParameterList name="Boundary Conditions">
+/// The whirl's conditions: node 0 pinned (u, v), node 1 launched sideways at 30 m/s.
+const std::string kWhirlConditions = R"xml(  <ParameterList name="Boundary Conditions">
     <ParameterList name="pin"><Parameter name="Node IDs" type="Array(int)" value="{0}"/>
       <Parameter name="Dofs" type="string" value="u v"/></ParameterList>
   </ParameterList>
@@ -344,7 +340,13 @@ std::vector<std::vector<double>> whirl(const std::string& integrator, const std:
       <Parameter name="Velocity" type="Array(double)" value="{0.0, 30.0, 0.0}"/></ParameterList>
   </ParameterList>
 )xml";
-  EXPECT_EQ(run(dir, twoNodeDeck(conditions, integrator, 2e-6, 4e-3)), 0);
+
+/// The link whirling about a pinned node: node 0 pinned (u, v), node 1 launched sideways at
+/// 30 m/s on a 1 cm link: it turns by several radians while stretching and bending.
+std::vector<std::vector<double>> whirl(const std::string& integrator, const std::string& name) {
+  const fs::path dir = scratch("whirl_" + name);
+  writeTwoNodes(dir, 0.02, 1e-7, 0.002);
+  EXPECT_EQ(run(dir, twoNodeDeck(kWhirlConditions, integrator, 2e-6, 4e-3)), 0);
   return readCsv(dir / "results" / "energy.csv");
 }
 
@@ -568,15 +570,6 @@ CutRun whirlWithCuts(const std::string& name, double dt, int iterations, int cut
                      const std::string& scheme = "Newmark") {
   const fs::path dir = scratch("cuts_" + name);
   writeTwoNodes(dir, 0.02, 1e-7, 0.002);
-  const std::string conditions = R"xml(  <ParameterList name="Boundary Conditions">
-    <ParameterList name="pin"><Parameter name="Node IDs" type="Array(int)" value="{0}"/>
-      <Parameter name="Dofs" type="string" value="u v"/></ParameterList>
-  </ParameterList>
-  <ParameterList name="Initial Conditions">
-    <ParameterList name="throw"><Parameter name="Node IDs" type="Array(int)" value="{1}"/>
-      <Parameter name="Velocity" type="Array(double)" value="{0.0, 30.0, 0.0}"/></ParameterList>
-  </ParameterList>
-)xml";
   const std::string integrator =
       "    <Parameter name=\"Type\" type=\"string\" value=\"" + scheme +
       "\"/>\n"
@@ -586,7 +579,7 @@ CutRun whirlWithCuts(const std::string& name, double dt, int iterations, int cut
       "    <Parameter name=\"Maximum Step Cuts\" type=\"int\" value=\"" +
       std::to_string(cuts) + "\"/>\n";
   CutRun result;
-  result.status = run(dir, twoNodeDeck(conditions, integrator, dt, 40 * dt), &result.message);
+  result.status = run(dir, twoNodeDeck(kWhirlConditions, integrator, dt, 40 * dt), &result.message);
   const fs::path folder = dir / (result.status == 0 ? "results" : "results.failed");
   result.energy = readCsv(folder / "energy.csv");
   return result;
