@@ -120,6 +120,31 @@ TEST(ReissnerLink, ForceIsTheGradientOfTheEnergy) {
   }
 }
 
+TEST(ReissnerLink, HalfAnglesOfTheNodesGiveTheSameForceWithoutTrigonometryPerLink) {
+  // The force kernels take cos(psi/2) - 1 and sin(psi/2) per node and the angle sums per link:
+  // the same force as the trigonometric form, to round-off, at rotations up to 3 rad and at
+  // vibrations of 1e-9 rad, where the axial strain keeps its relative accuracy.
+  std::mt19937_64 rng(11);
+  std::uniform_real_distribution<double> uniform(-1.0, 1.0);
+  for (int trial = 0; trial < 200; ++trial) {
+    const double scale = trial < 100 ? 1.0 : 1e-9;
+    const LinkSection link = section(3.0 * uniform(rng));
+    double d[6];
+    for (int i = 0; i < 6; ++i)
+      d[i] = scale * (i % 3 == 2 ? 3.0 : 0.5 * link.length) * uniform(rng);
+    double trig[6], halves[6];
+    LinkStrains a, b;
+    const double w = linkForce(link, d, trig, &a);
+    const double wHalves = linkForce(link, d, halfAngle(d[2]), halfAngle(d[5]), halves, &b);
+    double diff[6];
+    for (int i = 0; i < 6; ++i)
+      diff[i] = trig[i] - halves[i];
+    EXPECT_LE(frobenius(diff, 6), 1e-13 * frobenius(trig, 6)) << "trial " << trial;
+    EXPECT_NEAR(wHalves, w, 1e-13 * std::abs(w)) << "trial " << trial;
+    EXPECT_NEAR(b.axial, a.axial, 1e-12 * std::abs(a.axial) + 1e-300) << "trial " << trial;
+  }
+}
+
 TEST(ReissnerLink, TangentEqualsCentralDifferencesOfTheForceAtLargeRotations) {
   std::mt19937_64 rng(7);
   std::uniform_real_distribution<double> uniform(-1.0, 1.0);

@@ -68,6 +68,7 @@ LinkSystem::LinkSystem(const Lattice& lattice, const Material& material,
   importer_ = Teuchos::rcp(new Import(ownedMap_, overlapMap_));
   overlapDisplacement_ = Teuchos::rcp(new Vector(overlapMap_));
   overlapPrevious_ = Teuchos::rcp(new Vector(overlapMap_));
+  halfAngles_ = Kokkos::View<double* [2], DeviceType>("node half angles", localNodes_.size());
   scratchForce_ = Teuchos::rcp(new Vector(ownedMap_));
 
   // Link data for the kernels.
@@ -225,6 +226,7 @@ bool LinkSystem::addContactCouplings() {
   importer_ = Teuchos::rcp(new Import(ownedMap_, overlapMap_));
   overlapDisplacement_ = Teuchos::rcp(new Vector(overlapMap_));
   overlapPrevious_ = Teuchos::rcp(new Vector(overlapMap_));
+  halfAngles_ = Kokkos::View<double* [2], DeviceType>("node half angles", localNodes_.size());
   dofConstrained_ = Kokkos::View<int*, DeviceType>("dof constrained", 3 * localNodes_.size());
   if (!constrainedFlags_.empty())
     setConstrainedDofs(constrainedFlags_, constrainedDiagonal_);
@@ -327,6 +329,19 @@ gatherLink(int k, const Kokkos::View<int* [2], DeviceType>& nodes,
 
 } // namespace
 
+Kokkos::View<const double* [2], DeviceType> LinkSystem::nodeHalfAngles(
+    const Kokkos::View<const double**, Kokkos::LayoutLeft, DeviceType>& x) const {
+  const auto halves = halfAngles_;
+  Kokkos::parallel_for(
+      "node half angles", Kokkos::RangePolicy<ExecutionSpace>(0, halves.extent(0)),
+      KOKKOS_LAMBDA(const int i) {
+        const HalfAngle h = halfAngle(x(3 * i + 2, 0));
+        halves(i, 0) = h.cosineMinusOne;
+        halves(i, 1) = h.sine;
+      });
+  return halves;
+}
+
 MPI_Comm LinkSystem::mpiComm() const {
   return *Teuchos::rcp_dynamic_cast<const Teuchos::MpiComm<int>>(comm_, true)->getRawMpiComm();
 }
@@ -344,6 +359,7 @@ double LinkSystem::internalForce(const Vector& d, Vector& force) const {
   {
     const auto x = overlapDisplacement_->getLocalViewDevice(Tpetra::Access::ReadOnly);
     const auto f = force.getLocalViewDevice(Tpetra::Access::ReadWrite);
+    const auto halves = nodeHalfAngles(x);
     Kokkos::parallel_reduce(
         "link forces", Kokkos::RangePolicy<ExecutionSpace>(0, nodes.extent(0)),
         KOKKOS_LAMBDA(const int k, double& sum) {
@@ -352,7 +368,9 @@ double LinkSystem::internalForce(const Vector& d, Vector& force) const {
           double dofs[6], local[6];
           LinkSection section;
           gatherLink(k, nodes, sections, x, dofs, section);
-          const double w = linkForce(section, dofs, local);
+          const HalfAngle first{halves(nodes(k, 0), 0), halves(nodes(k, 0), 1)},
+              second{halves(nodes(k, 1), 0), halves(nodes(k, 1), 1)};
+          const double w = linkForce(section, dofs, first, second, local);
           if (counts(k))
             sum += w;
           for (int a = 0; a < 2; ++a) {
@@ -398,6 +416,7 @@ double LinkSystem::linkForceCheckingFracture(const Vector& d, Vector& force, int
   {
     const auto x = overlapDisplacement_->getLocalViewDevice(Tpetra::Access::ReadOnly);
     const auto f = force.getLocalViewDevice(Tpetra::Access::ReadWrite);
+    const auto halves = nodeHalfAngles(x);
     double energy = 0.0;
     int failing = 0;
     Kokkos::parallel_reduce(
@@ -410,8 +429,10 @@ double LinkSystem::linkForceCheckingFracture(const Vector& d, Vector& force, int
           double dofs[6], local[6];
           LinkSection section;
           gatherLink(k, nodes, sections, x, dofs, section);
+          const HalfAngle first{halves(nodes(k, 0), 0), halves(nodes(k, 0), 1)},
+              second{halves(nodes(k, 1), 0), halves(nodes(k, 1), 1)};
           LinkStrains strains;
-          const double w = linkForce(section, dofs, local, &strains);
+          const double w = linkForce(section, dofs, first, second, local, &strains);
           if (counts(k)) {
             sum += w;
             index(k) = fractureIndex(strains, dofs[2], dofs[5], thresholds(k, 0), thresholds(k, 1));

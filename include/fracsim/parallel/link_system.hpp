@@ -201,6 +201,11 @@ private:
   mutable bool tangentOffsetsValid_ = false;
   /// Fracture index and energy per local link, reused by every findFailures call.
   mutable Kokkos::View<double*, DeviceType> failureIndex_, failureEnergy_;
+  /// cos(psi/2) - 1 and sin(psi/2) per local node, refreshed by every force evaluation.
+  Kokkos::View<double* [2], DeviceType> halfAngles_;
+  /// Fills halfAngles_ from the gathered displacements x and returns it.
+  Kokkos::View<const double* [2], DeviceType>
+  nodeHalfAngles(const Kokkos::View<const double**, Kokkos::LayoutLeft, DeviceType>& x) const;
 };
 
 } // namespace fracsim

@@ -42,6 +42,27 @@ KOKKOS_INLINE_FUNCTION double cosineMinusOne(double x) {
   return -2.0 * half * half;
 }
 
+/// cos(psi/2) - 1 and sin(psi/2) of a node's rotation psi: with them a link's mean rotation
+/// (psi1 + psi2)/2 needs no trigonometry (the angle-sum formulas), so the force kernels take
+/// one sincos per node instead of two per link.
+struct HalfAngle {
+  double cosineMinusOne = 0.0; ///< cos(psi/2) - 1, without cancellation
+  double sine = 0.0;           ///< sin(psi/2)
+};
+
+KOKKOS_INLINE_FUNCTION HalfAngle halfAngle(double psi) {
+  const double s = std::sin(0.25 * psi), c = std::cos(0.25 * psi);
+  return {-2.0 * s * s, 2.0 * s * c};
+}
+
+/// cos(pb) - 1 and sin(pb) of the mean rotation pb = A + B of two half angles:
+/// cos(A + B) - 1 = (cos A - 1) cos B + (cos B - 1) - sin A sin B.
+KOKKOS_INLINE_FUNCTION void meanRotationFromHalves(const HalfAngle& a, const HalfAngle& b,
+                                                   double& cosineMinusOne, double& sine) {
+  cosineMinusOne = a.cosineMinusOne * (1.0 + b.cosineMinusOne) + b.cosineMinusOne - a.sine * b.sine;
+  sine = a.sine * (1.0 + b.cosineMinusOne) + (1.0 + a.cosineMinusOne) * b.sine;
+}
+
 /// Strains of a link whose dofs are d = (u1, v1, psi1, u2, v2, psi2).
 KOKKOS_INLINE_FUNCTION LinkStrains linkStrains(const LinkSection& link, const double d[6]) {
   const double dx = d[3] - d[0], dy = d[4] - d[1];
@@ -69,15 +90,15 @@ struct LinkGradients {
   double dAxial[6], dShear[6], dCurvature[6];
 };
 
-KOKKOS_INLINE_FUNCTION void linkGradients(const LinkSection& link, const double d[6],
-                                          LinkGradients& out) {
+/// linkGradients() with cos(pb) - 1 and sin(pb) of the mean rotation given.
+KOKKOS_INLINE_FUNCTION void linkGradients(const LinkSection& link, const double d[6], double cm1,
+                                          double s, LinkGradients& out) {
   const double dx = d[3] - d[0], dy = d[4] - d[1];
   const double ex = link.axisX, ey = link.axisY, inverseLength = 1.0 / link.length;
   const double a = (ex * dx + ey * dy) * inverseLength;
   const double b = (-ey * dx + ex * dy) * inverseLength;
-  const double meanRotation = 0.5 * (d[2] + d[5]);
-  const double c = std::cos(meanRotation), s = std::sin(meanRotation);
-  const double axial = cosineMinusOne(meanRotation) + c * a + s * b;
+  const double c = 1.0 + cm1;
+  const double axial = cm1 + c * a + s * b;
   const double shear = -s * (1.0 + a) + c * b;
   out.strains = {axial, shear, (d[5] - d[2]) * inverseLength};
   // t1 = c e + s n and t2 = -s e + c n in global components, divided by l.
@@ -98,16 +119,20 @@ KOKKOS_INLINE_FUNCTION void linkGradients(const LinkSection& link, const double 
   out.dCurvature[5] = inverseLength;
 }
 
+KOKKOS_INLINE_FUNCTION void linkGradients(const LinkSection& link, const double d[6],
+                                          LinkGradients& out) {
+  const double meanRotation = 0.5 * (d[2] + d[5]);
+  linkGradients(link, d, cosineMinusOne(meanRotation), std::sin(meanRotation), out);
+}
+
 } // namespace detail
 
 /// Internal force f = dW/dd of a link (translations in N, moments in N m); returns W [J] and,
 /// when `strains` is not null, the strains on the way (so that a fracture check costs nothing).
-KOKKOS_INLINE_FUNCTION double linkForce(const LinkSection& link, const double d[6], double f[6],
-                                        LinkStrains* strains = nullptr) {
-  detail::LinkGradients g;
-  detail::linkGradients(link, d, g);
-  if (strains)
-    *strains = g.strains;
+namespace detail {
+/// The internal force and energy of linkForce() from the gradients.
+KOKKOS_INLINE_FUNCTION double forceFromGradients(const LinkSection& link, const LinkGradients& g,
+                                                 double f[6]) {
   const double l = link.length;
   const double normal = link.axialStiffness * g.strains.axial;
   const double shear = link.shearStiffness * g.strains.shear;
@@ -115,6 +140,30 @@ KOKKOS_INLINE_FUNCTION double linkForce(const LinkSection& link, const double d[
   for (int i = 0; i < 6; ++i)
     f[i] = l * (normal * g.dAxial[i] + shear * g.dShear[i] + moment * g.dCurvature[i]);
   return linkEnergy(link, g.strains);
+}
+} // namespace detail
+
+/// linkForce() with the nodes' half angles of rotation given (the force kernels compute them
+/// once per node): the same force to round-off, without trigonometry.
+KOKKOS_INLINE_FUNCTION double linkForce(const LinkSection& link, const double d[6],
+                                        const HalfAngle& first, const HalfAngle& second,
+                                        double f[6], LinkStrains* strains = nullptr) {
+  double cm1 = 0.0, s = 0.0;
+  meanRotationFromHalves(first, second, cm1, s);
+  detail::LinkGradients g;
+  detail::linkGradients(link, d, cm1, s, g);
+  if (strains)
+    *strains = g.strains;
+  return detail::forceFromGradients(link, g, f);
+}
+
+KOKKOS_INLINE_FUNCTION double linkForce(const LinkSection& link, const double d[6], double f[6],
+                                        LinkStrains* strains = nullptr) {
+  detail::LinkGradients g;
+  detail::linkGradients(link, d, g);
+  if (strains)
+    *strains = g.strains;
+  return detail::forceFromGradients(link, g, f);
 }
 
 /// Internal force f (6) and consistent tangent k = d2W/dd2 (6 x 6, row-major), geometric terms
