@@ -53,6 +53,16 @@ else()
   if(NOT status EQUAL 143 OR NOT err MATCHES "go on with --restart=results/scabbing.failed/checkpoint.h5")
     message(FATAL_ERROR "exit ${status}, no restart hint: ${err}")
   endif()
+  # A restart that fails (here: a deck with another time step) loses nothing: the checkpoint is
+  # still in results/scabbing.failed.
+  string(REPLACE "<Parameter name=\"Time Step\" type=\"double\" value=\"2.0e-7\"/>"
+         "<Parameter name=\"Time Step\" type=\"double\" value=\"1.0e-7\"/>" finer "${deck}")
+  file(WRITE "${WORK}/finer.xml" "${finer}")
+  run("${FRACSIM}" --xml=finer.xml --quiet --restart=results/scabbing.failed/checkpoint.h5)
+  if(NOT status EQUAL 1 OR NOT err MATCHES "--restart: the checkpoint belongs to a run of 2500 steps of 2e-07 s; this deck gives 5000 steps of 1e-07 s"
+     OR NOT EXISTS "${WORK}/results/scabbing.failed/checkpoint.h5")
+    message(FATAL_ERROR "a restart with another time step: exit ${status}, ${err}")
+  endif()
   run("${FRACSIM}" --xml=deck.xml --quiet --restart=results/scabbing.failed/checkpoint.h5)
   if(NOT status EQUAL 0)
     message(FATAL_ERROR "the restart after SIGTERM failed: ${out}${err}")

@@ -145,6 +145,11 @@ int runDeck(const std::string& deckPath, MPI_Comm comm, std::ostream& log,
     output.continueFrom(previous.empty() ? "." : previous, restart->time,
                         model.output.interval * restart->dt,
                         model.output.trackedInterval * restart->dt);
+    // The checkpoint goes with the run: if this one fails too, its DIR.failed (which may be the
+    // folder the checkpoint came from) still holds it.
+    if (root)
+      std::filesystem::copy_file(restartPath, output.path("checkpoint.h5"),
+                                 std::filesystem::copy_options::overwrite_existing);
   }
   const std::vector<char> intact(static_cast<std::size_t>(model.lattice.numLinks()), 0);
   const std::vector<double> never(intact.size(), 0.0);
