@@ -1,6 +1,7 @@
 #include "fracsim/app/interruption.hpp"
 
 #include <csignal>
+#include <sstream>
 
 namespace fracsim {
 
@@ -13,6 +14,16 @@ extern "C" void onStopSignal(int signal) {
 }
 
 } // namespace
+
+std::string stopMessage(const std::string& scheme, int signal, const std::string& where, double t,
+                        const std::string& directory) {
+  std::ostringstream message;
+  message << scheme << ": stopped by " << (signal == SIGINT ? "SIGINT" : "SIGTERM") << " after "
+          << where << " (t = " << t
+          << " s); the state there is the last output, and the outputs are kept in " << directory
+          << ".failed";
+  return message.str();
+}
 
 void installStopHandlers() {
   std::signal(SIGINT, onStopSignal);

@@ -24,7 +24,6 @@
 #include <unistd.h>
 
 #include <algorithm>
-#include <chrono>
 #include <cstdio>
 #include <filesystem>
 #include <iostream>
@@ -93,12 +92,10 @@ int runDeck(const std::string& deckPath, MPI_Comm comm, std::ostream& log,
   const bool root = rankOf(comm) == 0;
   RunTimes times;
   times.start(RunTimes::SetUp);
-  const auto start = std::chrono::steady_clock::now();
   const auto deck = readDeckFile(deckPath);
   const std::string deckDirectory = std::filesystem::path(deckPath).parent_path().string();
   const Model model = setUpModel(*deck, deckDirectory.empty() ? "." : deckDirectory);
-  const double setUpSeconds =
-      std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+  const double setUpSeconds = times.elapsed();
   if (root)
     log << "fracsim: " << deckPath << ": " << model.lattice.numNodes() << " cells, "
         << model.lattice.numLinks() << " links ("

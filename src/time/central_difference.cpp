@@ -126,6 +126,7 @@ public:
     }
     // The whole state after `step`, for --restart (collective; rank 0 writes).
     auto checkpoint = [&](int step, double t) {
+      TimedScope timed(c.system.runTimes(), RunTimes::Output);
       Checkpoint k;
       k.step = step;
       k.steps = steps;
@@ -148,7 +149,6 @@ public:
         k.contactPotential = contact->committedPotential();
         k.contactDissipated = contact->dissipated();
       }
-      TimedScope timed(c.system.runTimes(), RunTimes::Output);
       if (c.system.comm()->getRank() == 0)
         writeCheckpoint(c.output.path("checkpoint.h5"), k);
       c.system.comm()->barrier();

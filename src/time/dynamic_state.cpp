@@ -8,7 +8,6 @@
 
 #include <algorithm>
 #include <cmath>
-#include <csignal>
 #include <sstream>
 
 namespace fracsim {
@@ -118,12 +117,11 @@ int DynamicState::stopRequested(int step) const {
 void DynamicState::stop(const std::string& scheme, int signal, int step, int steps, double t,
                         const Vector& internalForce, const std::string& more) const {
   writeNow(t, internalForce, !isFieldStep(step, steps), !isTrackedStep(step, steps));
-  std::ostringstream message;
-  message << scheme << ": stopped by " << (signal == SIGINT ? "SIGINT" : "SIGTERM")
-          << " after step " << step << " of " << steps << " (t = " << t
-          << " s); the state there is the last output, and the outputs are kept in "
-          << context.model.output.directory << ".failed" << more;
-  throw Interrupted(message.str(), signal);
+  throw Interrupted(stopMessage(scheme, signal,
+                                "step " + std::to_string(step) + " of " + std::to_string(steps), t,
+                                context.model.output.directory) +
+                        more,
+                    signal);
 }
 
 int DynamicState::advanceCutting(const std::string& scheme, int step, int steps, double t, double h,
@@ -147,6 +145,12 @@ int DynamicState::advanceCutting(const std::string& scheme, int step, int steps,
     return second == 0 ? 0 : first + second;
   };
   const int taken = interval(t, h, 0);
+  if (taken > 1) {
+    ++cutSteps;
+    if (context.system.comm()->getRank() == 0)
+      context.log << "fracsim: " << scheme << ": step " << step << " (t = " << t + h
+                  << " s) did not converge; taken in " << taken << " sub-steps\n";
+  }
   if (taken > 0)
     return taken;
   // The state at `reached` is good: write what step `step - 1` did not already.

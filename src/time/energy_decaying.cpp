@@ -129,7 +129,6 @@ public:
     EnergyDecayingStep nominal(s, dt, alpha1, alpha2, stressAveraged);
     std::optional<EnergyDecayingStep> cut; // the residual of a cut step, of its own length
     long totalIterations = 0;
-    int cutSteps = 0;
     // One step [t, t + h]: false, with the state unchanged, when Newton does not converge.
     auto advance = [&](double t, double h) -> bool {
       const double next = t + h;
@@ -185,14 +184,7 @@ public:
     c.progress.start(steps, steps * dt);
     for (int n = 0; n < steps; ++n) {
       const double next = (n + 1) * dt;
-      const int taken =
-          s.advanceCutting("Energy Decaying", n + 1, steps, n * dt, dt, advance, internal);
-      if (taken > 1) {
-        ++cutSteps;
-        if (root)
-          c.log << "fracsim: energy decaying: step " << n + 1 << " (t = " << next
-                << " s) did not converge; taken in " << taken << " sub-steps\n";
-      }
+      s.advanceCutting("Energy Decaying", n + 1, steps, n * dt, dt, advance, internal);
       s.write(n + 1, steps, next, internal);
       s.stopIfAsked("Energy Decaying", n + 1, steps, next, internal);
       c.progress.step(n + 1, next);
@@ -200,7 +192,7 @@ public:
     c.progress.finish();
     if (root)
       c.log << "fracsim: energy decaying: " << totalIterations << " Newton iterations in " << steps
-            << " steps" << (cutSteps ? ", " + std::to_string(cutSteps) + " of them cut" : "")
+            << " steps" << (s.cutSteps ? ", " + std::to_string(s.cutSteps) + " of them cut" : "")
             << "\n";
   }
 };

@@ -17,7 +17,6 @@
 #include "fracsim/time/integrator.hpp"
 
 #include <cmath>
-#include <csignal>
 #include <ostream>
 #include <sstream>
 
@@ -114,14 +113,12 @@ public:
               << " s): " << report.iterations << " Newton iterations, ||r|| "
               << report.residualNorms.front() << " -> " << report.residualNorms.back() << " N\n";
       write(t);
-      if (const int signal = stopSignal(c.system.mpiComm(), k)) {
-        std::ostringstream message;
-        message << "Static: stopped by " << (signal == SIGINT ? "SIGINT" : "SIGTERM")
-                << " after load step " << k << " of " << steps << " (t = " << t
-                << " s); the state there is the last output, and the outputs are kept in "
-                << model.output.directory << ".failed";
-        throw Interrupted(message.str(), signal);
-      }
+      if (const int signal = stopSignal(c.system.mpiComm(), k))
+        throw Interrupted(
+            stopMessage("Static", signal,
+                        "load step " + std::to_string(k) + " of " + std::to_string(steps), t,
+                        model.output.directory),
+            signal);
       c.progress.step(k, t);
     }
     c.progress.finish();

@@ -21,6 +21,11 @@ private:
   int signal_;
 };
 
+/// What a run stopped by `signal` after `where` ("step 3 of 100") at time t says, its outputs
+/// kept in `directory`.failed.
+std::string stopMessage(const std::string& scheme, int signal, const std::string& where, double t,
+                        const std::string& directory);
+
 /// Makes SIGINT and SIGTERM ask for a stop instead of killing the process (the program does;
 /// the tests do not).
 void installStopHandlers();

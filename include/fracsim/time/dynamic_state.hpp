@@ -28,6 +28,7 @@ public:
   Teuchos::RCP<CrsMatrix> initialStiffness; ///< K0 (constrained rows and columns removed)
   double rayleighMass = 0.0, rayleighStiffness = 0.0;
   EnergyTerms energy;
+  int cutSteps = 0; ///< steps advanceCutting() took in sub-steps so far
 
   /// External forces at time t into `force`.
   void externalForce(double t, Vector& force) const;
@@ -81,7 +82,8 @@ public:
   /// Takes step `step` of an implicit scheme, [t, t + h], by `advance(t, h)` (which returns
   /// false, leaving the state as it was, when its Newton solve did not converge), halving a step
   /// that does not converge into two, up to `Time Integrator/Maximum Step Cuts` times. Returns
-  /// the number of sub-steps taken (1 without a cut); when even the smallest sub-step fails,
+  /// the number of sub-steps taken (1 without a cut; a cut step is logged and counted in
+  /// cutSteps); when even the smallest sub-step fails,
   /// writes the last good state and throws SolutionError naming `scheme`, the step and the
   /// time reached.
   int advanceCutting(const std::string& scheme, int step, int steps, double t, double h,
