@@ -54,9 +54,17 @@ add_test(NAME cli_interrupt
                  -DWORK=${CMAKE_CURRENT_BINARY_DIR}/interrupt
                  -P ${CMAKE_CURRENT_SOURCE_DIR}/cli_interrupt.cmake)
 add_test(NAME cli_restart
-         COMMAND ${CMAKE_COMMAND} -DFRACSIM=$<TARGET_FILE:fracsim>
+         COMMAND ${CMAKE_COMMAND} -DFRACSIM=$<TARGET_FILE:fracsim> -DMPIEXEC=${MPIEXEC_EXECUTABLE}
                  -DDECK=${CMAKE_CURRENT_SOURCE_DIR}/regression/scabbing.xml
+                 -DSCHEME=Central\ Difference -DRESTART_STEP=2000
                  -DWORK=${CMAKE_CURRENT_BINARY_DIR}/restart
+                 -P ${CMAKE_CURRENT_SOURCE_DIR}/cli_restart.cmake)
+set_tests_properties(cli_restart PROPERTIES PROCESSORS 2)
+add_test(NAME cli_restart_newmark
+         COMMAND ${CMAKE_COMMAND} -DFRACSIM=$<TARGET_FILE:fracsim>
+                 -DDECK=${CMAKE_CURRENT_SOURCE_DIR}/data/restart_newmark.xml
+                 -DSCHEME=Newmark -DRESTART_STEP=20
+                 -DWORK=${CMAKE_CURRENT_BINARY_DIR}/restart_newmark
                  -P ${CMAKE_CURRENT_SOURCE_DIR}/cli_restart.cmake)
 add_test(NAME cli_two_ranks
          COMMAND ${CMAKE_COMMAND} -DFRACSIM=$<TARGET_FILE:fracsim> -DMPIEXEC=${MPIEXEC_EXECUTABLE}

@@ -1,17 +1,28 @@
-# Checkpoint and restart of an explicit run with fracture and contact (the reduced scabbing
-# deck): a run stopped by SIGTERM and restarted from its checkpoint ends with the same
-# energy.csv, tracked.csv and links.csv, byte for byte, as the run that was never stopped, and so
-# does a restart from a periodic checkpoint. Bad restarts are refused with the option named.
+# Checkpoint and restart of a run with fracture and contact (the reduced scabbing deck, under
+# central differences or, with tests/data/restart_newmark.xml, Newmark): a run stopped by SIGTERM
+# and restarted from its checkpoint ends with the same energy.csv, tracked.csv and links.csv,
+# byte for byte, as the run that was never stopped, and so does a restart from a periodic
+# checkpoint (after step RESTART_STEP; the deck's own Checkpoint Interval, or 1000 steps added).
+# With MPIEXEC the periodic checkpoint is also restarted on 2 ranks: the same tracked
+# displacements and broken links. Bad restarts are refused with the option named.
 cmake_minimum_required(VERSION 3.21)
 file(REMOVE_RECURSE "${WORK}")
 file(MAKE_DIRECTORY "${WORK}")
+set(ENV{OMPI_ALLOW_RUN_AS_ROOT} 1)
+set(ENV{OMPI_ALLOW_RUN_AS_ROOT_CONFIRM} 1)
 file(READ "${DECK}" deck)
-string(REPLACE "<Parameter name=\"Interval\" type=\"int\" value=\"125\"/>"
-       "<Parameter name=\"Interval\" type=\"int\" value=\"125\"/>\n    <Parameter name=\"Checkpoint Interval\" type=\"int\" value=\"1000\"/>"
-       deck "${deck}")
 if(NOT deck MATCHES "Checkpoint Interval")
-  message(FATAL_ERROR "the deck has no Output/Interval of 125 to add the checkpoints to")
+  string(REPLACE "<Parameter name=\"Interval\" type=\"int\" value=\"125\"/>"
+         "<Parameter name=\"Interval\" type=\"int\" value=\"125\"/>\n    <Parameter name=\"Checkpoint Interval\" type=\"int\" value=\"1000\"/>"
+         deck "${deck}")
+  if(NOT deck MATCHES "Checkpoint Interval")
+    message(FATAL_ERROR "the deck has no Output/Interval of 125 to add the checkpoints to")
+  endif()
 endif()
+if(NOT deck MATCHES "name=\"Directory\" type=\"string\" value=\"([^\"]+)\"")
+  message(FATAL_ERROR "the deck names no Output/Directory")
+endif()
+set(results "${CMAKE_MATCH_1}")
 file(WRITE "${WORK}/deck.xml" "${deck}")
 function(run)
   execute_process(COMMAND ${ARGN} WORKING_DIRECTORY "${WORK}" RESULT_VARIABLE status
@@ -23,7 +34,7 @@ endfunction()
 function(expect_same_histories what)
   foreach(file energy.csv tracked.csv links.csv)
     execute_process(COMMAND ${CMAKE_COMMAND} -E compare_files "${WORK}/full/${file}"
-                            "${WORK}/results/scabbing/${file}" RESULT_VARIABLE different)
+                            "${WORK}/${results}/${file}" RESULT_VARIABLE different)
     if(different)
       message(FATAL_ERROR "${what}: ${file} differs from the uninterrupted run's")
     endif()
@@ -34,15 +45,33 @@ run("${FRACSIM}" --xml=deck.xml --quiet)
 if(NOT status EQUAL 0)
   message(FATAL_ERROR "the uninterrupted run failed: ${out}${err}")
 endif()
-file(RENAME "${WORK}/results/scabbing" "${WORK}/full")
+file(RENAME "${WORK}/${results}" "${WORK}/full")
 
-# A periodic checkpoint (after step 2000 of 2500) of a finished run.
-file(COPY "${WORK}/full/" DESTINATION "${WORK}/results/scabbing")
-run("${FRACSIM}" --xml=deck.xml --quiet --restart=results/scabbing/checkpoint.h5)
-if(NOT status EQUAL 0 OR NOT out MATCHES "restarting after step 2000 \\(t = 0.0004 s\\)")
+# The last periodic checkpoint of a finished run.
+file(COPY "${WORK}/full/" DESTINATION "${WORK}/${results}")
+run("${FRACSIM}" --xml=deck.xml --quiet --restart=${results}/checkpoint.h5)
+if(NOT status EQUAL 0 OR NOT out MATCHES "restarting after step ${RESTART_STEP} ")
   message(FATAL_ERROR "the restart from the periodic checkpoint failed: ${out}${err}")
 endif()
-expect_same_histories("restarted after step 2000")
+expect_same_histories("restarted after step ${RESTART_STEP}")
+
+# The same checkpoint restarted on 2 ranks: every node's update is computed as on 1 rank.
+if(MPIEXEC)
+  file(REMOVE_RECURSE "${WORK}/${results}")
+  file(COPY "${WORK}/full/" DESTINATION "${WORK}/${results}")
+  run(${MPIEXEC} -n 2 --oversubscribe "${FRACSIM}" --xml=deck.xml --quiet
+      --restart=${results}/checkpoint.h5)
+  if(NOT status EQUAL 0)
+    message(FATAL_ERROR "the restart on 2 ranks failed: ${out}${err}")
+  endif()
+  foreach(file tracked.csv links.csv)
+    execute_process(COMMAND ${CMAKE_COMMAND} -E compare_files "${WORK}/full/${file}"
+                            "${WORK}/${results}/${file}" RESULT_VARIABLE different)
+    if(different)
+      message(FATAL_ERROR "restarted on 2 ranks: ${file} differs from the 1-rank run's")
+    endif()
+  endforeach()
+endif()
 
 # Stopped by SIGTERM: the checkpoint it writes when it stops.
 file(REMOVE_RECURSE "${WORK}/results")
@@ -50,20 +79,20 @@ run(timeout --preserve-status -s TERM 1 "${FRACSIM}" --xml=deck.xml --quiet)
 if(status EQUAL 0)
   message(STATUS "the run ended before SIGTERM; nothing to restart")
 else()
-  if(NOT status EQUAL 143 OR NOT err MATCHES "go on with --restart=results/scabbing.failed/checkpoint.h5")
+  if(NOT status EQUAL 143 OR NOT err MATCHES "go on with --restart=${results}.failed/checkpoint.h5")
     message(FATAL_ERROR "exit ${status}, no restart hint: ${err}")
   endif()
-  # A restart that fails (here: a deck with another time step) loses nothing: the checkpoint is
-  # still in results/scabbing.failed.
-  string(REPLACE "<Parameter name=\"Time Step\" type=\"double\" value=\"2.0e-7\"/>"
-         "<Parameter name=\"Time Step\" type=\"double\" value=\"1.0e-7\"/>" finer "${deck}")
-  file(WRITE "${WORK}/finer.xml" "${finer}")
-  run("${FRACSIM}" --xml=finer.xml --quiet --restart=results/scabbing.failed/checkpoint.h5)
-  if(NOT status EQUAL 1 OR NOT err MATCHES "--restart: the checkpoint belongs to a run of 2500 steps of 2e-07 s; this deck gives 5000 steps of 1e-07 s"
-     OR NOT EXISTS "${WORK}/results/scabbing.failed/checkpoint.h5")
-    message(FATAL_ERROR "a restart with another time step: exit ${status}, ${err}")
+  # A restart that fails (here: a deck with another Final Time) loses nothing: the checkpoint is
+  # still in DIR.failed.
+  string(REGEX REPLACE "(name=\"Final Time\" type=\"double\" value=\")([^\"]+)\""
+         "\\11\\2\"" longer "${deck}") # a 1 before the Final Time: more steps
+  file(WRITE "${WORK}/longer.xml" "${longer}")
+  run("${FRACSIM}" --xml=longer.xml --quiet --restart=${results}.failed/checkpoint.h5)
+  if(NOT status EQUAL 1 OR NOT err MATCHES "--restart: the checkpoint belongs to a run of [0-9]+ steps of [-+.e0-9]+ s; this deck gives [0-9]+ steps"
+     OR NOT EXISTS "${WORK}/${results}.failed/checkpoint.h5")
+    message(FATAL_ERROR "a restart with another number of steps: exit ${status}, ${err}")
   endif()
-  run("${FRACSIM}" --xml=deck.xml --quiet --restart=results/scabbing.failed/checkpoint.h5)
+  run("${FRACSIM}" --xml=deck.xml --quiet --restart=${results}.failed/checkpoint.h5)
   if(NOT status EQUAL 0)
     message(FATAL_ERROR "the restart after SIGTERM failed: ${out}${err}")
   endif()
@@ -78,6 +107,12 @@ endif()
 run("${FRACSIM}" --xml=deck.xml --quiet --restart=deck.xml)
 if(NOT status EQUAL 1 OR NOT err MATCHES "--restart: 'deck.xml' is not an HDF5 checkpoint")
   message(FATAL_ERROR "a file that is not a checkpoint: exit ${status}, ${err}")
+endif()
+string(REPLACE "value=\"${SCHEME}\"" "value=\"Energy Decaying\"" other "${deck}")
+file(WRITE "${WORK}/other_scheme.xml" "${other}")
+run("${FRACSIM}" --xml=other_scheme.xml --quiet --restart=full/checkpoint.h5)
+if(NOT status EQUAL 1 OR NOT err MATCHES "--restart: the checkpoint 'full/checkpoint.h5' was written by a ${SCHEME} run; the deck's Time Integrator/Type is Energy Decaying")
+  message(FATAL_ERROR "a checkpoint of another scheme: exit ${status}, ${err}")
 endif()
 string(REPLACE "{0.0, 0.0, 0.4, 0.1}" "{0.0, 0.0, 0.4, 0.12}" taller "${deck}")
 file(WRITE "${WORK}/taller.xml" "${taller}")

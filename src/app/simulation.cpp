@@ -102,19 +102,16 @@ int runDeck(const std::string& deckPath, MPI_Comm comm, std::ostream& log,
         << model.deck.sublist("Geometry").get<std::string>("Type") << " geometry, built in "
         << setUpSeconds << " s)\n";
 
-  // Checkpoints are central-difference ones so far; a restart must fit the deck's lattice.
-  const bool explicitScheme = model.time.type == "Central Difference";
-  if (model.output.checkpointInterval > 0 && !explicitScheme)
-    throw InputError(kDeckRoot +
-                     "/Output/Checkpoint Interval: only Central Difference writes "
-                     "checkpoints so far, not " +
-                     model.time.type);
+  // Every dynamic scheme writes checkpoints; a restart must fit the deck's scheme and lattice.
+  const bool dynamicScheme = model.time.type != "Static";
+  if (model.output.checkpointInterval > 0 && !dynamicScheme)
+    throw InputError(kDeckRoot + "/Output/Checkpoint Interval: the Static scheme writes no "
+                                 "checkpoints (its load steps are written whole)");
   std::unique_ptr<Checkpoint> restart;
   if (!restartPath.empty()) {
-    if (!explicitScheme)
-      throw InputError("--restart: only Central Difference runs restart so far; the deck's "
-                       "Time Integrator/Type is " +
-                       model.time.type);
+    if (!dynamicScheme)
+      throw InputError("--restart: Static runs do not restart; the deck's Time Integrator/Type "
+                       "is Static");
     restart = std::make_unique<Checkpoint>(readCheckpoint(restartPath));
     if (restart->numNodes != model.lattice.numNodes() ||
         restart->numLinks != model.lattice.numLinks())
@@ -123,6 +120,10 @@ int runDeck(const std::string& deckPath, MPI_Comm comm, std::ostream& log,
                        std::to_string(restart->numLinks) + " links; the deck's lattice has " +
                        std::to_string(model.lattice.numNodes()) + " and " +
                        std::to_string(model.lattice.numLinks()));
+    if (restart->scheme != model.time.type)
+      throw InputError("--restart: the checkpoint '" + restartPath + "' was written by a " +
+                       restart->scheme + " run; the deck's Time Integrator/Type is " +
+                       model.time.type);
   }
 
   const auto teuchosComm = Teuchos::rcp(new Teuchos::MpiComm<int>(comm));

@@ -39,6 +39,15 @@ std::vector<T> readArray(hid_t file, const char* name, hid_t type, const std::st
   return values;
 }
 
+/// An array the checkpoints of some schemes do not hold: empty when absent.
+template <class T>
+std::vector<T> readOptionalArray(hid_t file, const char* name, hid_t type,
+                                 const std::string& path) {
+  if (H5Lexists(file, name, H5P_DEFAULT) <= 0)
+    return {};
+  return readArray<T>(file, name, type, path);
+}
+
 double readScalar(hid_t file, const char* name, const std::string& path) {
   const auto values = readArray<double>(file, name, H5T_NATIVE_DOUBLE, path);
   if (values.size() != 1)
@@ -53,6 +62,7 @@ void writeCheckpoint(const std::string& path, const Checkpoint& c) {
   const hid_t file = H5Fcreate(temporary.c_str(), H5F_ACC_TRUNC, H5P_DEFAULT, H5P_DEFAULT);
   if (file < 0)
     throw std::runtime_error("cannot write the checkpoint '" + temporary + "'");
+  writeArray(file, "scheme", H5T_NATIVE_CHAR, c.scheme.data(), c.scheme.size());
   writeScalar(file, "step", c.step);
   writeScalar(file, "steps", c.steps);
   writeScalar(file, "time", c.time);
@@ -64,6 +74,8 @@ void writeCheckpoint(const std::string& path, const Checkpoint& c) {
              c.halfVelocity.size());
   writeArray(file, "external_force", H5T_NATIVE_DOUBLE, c.external.data(), c.external.size());
   writeArray(file, "reaction", H5T_NATIVE_DOUBLE, c.reaction.data(), c.reaction.size());
+  writeArray(file, "velocity", H5T_NATIVE_DOUBLE, c.velocity.data(), c.velocity.size());
+  writeArray(file, "acceleration", H5T_NATIVE_DOUBLE, c.acceleration.data(), c.acceleration.size());
   writeArray(file, "link_broken", H5T_NATIVE_CHAR, c.linkBroken.data(), c.linkBroken.size());
   writeArray(file, "break_time", H5T_NATIVE_DOUBLE, c.breakTime.data(), c.breakTime.size());
   writeScalar(file, "fracture_energy", c.fractureEnergy);
@@ -92,6 +104,10 @@ Checkpoint readCheckpoint(const std::string& path) {
     throw InputError("--restart: '" + path + "' is not an HDF5 checkpoint");
   Checkpoint c;
   try {
+    // Checkpoints from before the implicit schemes wrote them have no scheme: central ones.
+    const auto scheme = readOptionalArray<char>(file, "scheme", H5T_NATIVE_CHAR, path);
+    if (!scheme.empty())
+      c.scheme.assign(scheme.begin(), scheme.end());
     c.step = static_cast<int>(readScalar(file, "step", path));
     c.steps = static_cast<int>(readScalar(file, "steps", path));
     c.time = readScalar(file, "time", path);
@@ -99,9 +115,11 @@ Checkpoint readCheckpoint(const std::string& path) {
     c.numNodes = static_cast<int>(readScalar(file, "num_nodes", path));
     c.numLinks = static_cast<int>(readScalar(file, "num_links", path));
     c.displacement = readArray<double>(file, "displacement", H5T_NATIVE_DOUBLE, path);
-    c.halfVelocity = readArray<double>(file, "half_velocity", H5T_NATIVE_DOUBLE, path);
-    c.external = readArray<double>(file, "external_force", H5T_NATIVE_DOUBLE, path);
-    c.reaction = readArray<double>(file, "reaction", H5T_NATIVE_DOUBLE, path);
+    c.halfVelocity = readOptionalArray<double>(file, "half_velocity", H5T_NATIVE_DOUBLE, path);
+    c.external = readOptionalArray<double>(file, "external_force", H5T_NATIVE_DOUBLE, path);
+    c.reaction = readOptionalArray<double>(file, "reaction", H5T_NATIVE_DOUBLE, path);
+    c.velocity = readOptionalArray<double>(file, "velocity", H5T_NATIVE_DOUBLE, path);
+    c.acceleration = readOptionalArray<double>(file, "acceleration", H5T_NATIVE_DOUBLE, path);
     c.linkBroken = readArray<char>(file, "link_broken", H5T_NATIVE_CHAR, path);
     c.breakTime = readArray<double>(file, "break_time", H5T_NATIVE_DOUBLE, path);
     c.fractureEnergy = readScalar(file, "fracture_energy", path);
@@ -118,11 +136,25 @@ Checkpoint readCheckpoint(const std::string& path) {
   }
   H5Fclose(file);
   const std::size_t dofs = 3 * static_cast<std::size_t>(c.numNodes);
-  if (c.displacement.size() != dofs || c.halfVelocity.size() != dofs || c.external.size() != dofs ||
-      c.reaction.size() != dofs || c.linkBroken.size() != static_cast<std::size_t>(c.numLinks) ||
-      c.breakTime.size() != c.linkBroken.size() || c.slipPairs.size() != c.slips.size())
+  // Every per-dof vector a scheme wrote has one value per dof; the others are empty.
+  bool consistent = c.displacement.size() == dofs &&
+                    c.linkBroken.size() == static_cast<std::size_t>(c.numLinks) &&
+                    c.breakTime.size() == c.linkBroken.size() &&
+                    c.slipPairs.size() == c.slips.size();
+  for (const auto* state :
+       {&c.halfVelocity, &c.external, &c.reaction, &c.velocity, &c.acceleration})
+    consistent = consistent && (state->empty() || state->size() == dofs);
+  if (!consistent)
     throw InputError("--restart: the checkpoint '" + path + "' is inconsistent");
   return c;
+}
+
+const std::vector<double>& requiredState(const Checkpoint& checkpoint,
+                                         const std::vector<double>& vector, const char* name) {
+  if (vector.empty())
+    throw InputError(std::string("--restart: the checkpoint (of a ") + checkpoint.scheme +
+                     " run) holds no " + name);
+  return vector;
 }
 
 } // namespace fracsim

@@ -20,7 +20,7 @@ Teuchos::ParameterList outputValidParameters() {
   declareInt(list, "Checkpoint Interval", 0,
              "Steps between two checkpoints (checkpoint.h5 in the results folder, the whole "
              "state, for fracsim --restart); 0: only when SIGINT or SIGTERM stops the run. "
-             "Central Difference only, so far",
+             "Every dynamic scheme (not Static)",
              closed(0, 2.0e9));
   declareIntArray(list, "Tracked Nodes", {},
                   "Node ids whose displacements go to tracked.csv at every output step",

@@ -13,7 +13,6 @@
 #include "fracsim/io/progress.hpp"
 #include "fracsim/io/run_output.hpp"
 #include "fracsim/io/run_times.hpp"
-#include "fracsim/parallel/contact_system.hpp"
 #include "fracsim/registry.hpp"
 #include "fracsim/time/dynamic_state.hpp"
 #include "fracsim/time/fracture_state.hpp"
@@ -69,31 +68,6 @@ public:
     run(s, dt, steps);
   }
 
-  /// Takes the state of a checkpoint of the same run (same time step and number of steps).
-  static void restore(DynamicState& s, const Checkpoint& k, double dt, int steps,
-                      Vector& halfVelocity, Vector& external, Vector& reaction) {
-    IntegratorContext& c = s.context;
-    if (k.steps != steps || std::abs(k.dt - dt) > 1e-12 * dt) {
-      std::ostringstream message;
-      message << "--restart: the checkpoint belongs to a run of " << k.steps << " steps of " << k.dt
-              << " s; this deck gives " << steps << " steps of " << dt << " s";
-      throw InputError(message.str());
-    }
-    c.system.scatterOwned(k.displacement, s.d);
-    c.system.scatterOwned(k.halfVelocity, halfVelocity);
-    c.system.scatterOwned(k.external, external);
-    c.system.scatterOwned(k.reaction, reaction);
-    c.fracture.restore(k.linkBroken, k.breakTime, k.fractureEnergy);
-    if (ContactSystem* contact = c.system.contact())
-      contact->restore(k.slipPairs, k.slips, k.contactPotential, k.contactDissipated,
-                       k.displacement);
-    s.energy.externalWork = k.externalWork;
-    s.energy.damping = k.damping;
-    s.energy.numerical = k.numerical;
-    if (c.system.comm()->getRank() == 0)
-      c.log << "fracsim: restarting after step " << k.step << " (t = " << k.time << " s)\n";
-  }
-
   /// Runs `steps` steps of dt from the state at t = 0 (exposed for the tests through the deck).
   static void run(DynamicState& s, double dt, int steps) {
     IntegratorContext& c = s.context;
@@ -119,41 +93,20 @@ public:
     // A restart takes the state after its step instead (the histories up to it are copied).
     int first = 0;
     if (c.restart) {
-      restore(s, *c.restart, dt, steps, halfVelocity, external, reaction);
-      first = c.restart->step;
+      const Checkpoint& k = *c.restart;
+      first = s.restoreShared(k, dt, steps);
+      c.system.scatterOwned(requiredState(k, k.halfVelocity, "half_velocity"), halfVelocity);
+      c.system.scatterOwned(requiredState(k, k.external, "external_force"), external);
+      c.system.scatterOwned(requiredState(k, k.reaction, "reaction"), reaction);
     } else {
       s.write(0, steps, 0.0, internal);
     }
-    // The whole state after `step`, for --restart (collective; rank 0 writes).
-    auto checkpoint = [&](int step, double t) {
-      TimedScope timed(c.system.runTimes(), RunTimes::Output);
-      Checkpoint k;
-      k.step = step;
-      k.steps = steps;
-      k.time = t;
-      k.dt = dt;
-      k.numNodes = c.model.lattice.numNodes();
-      k.numLinks = c.model.lattice.numLinks();
-      k.displacement = c.system.gatherGlobal(s.d);
+    // The leapfrog's own state beside the shared one.
+    auto addState = [&](Checkpoint& k) {
       k.halfVelocity = c.system.gatherGlobal(halfVelocity);
       k.external = c.system.gatherGlobal(external);
       k.reaction = c.system.gatherGlobal(reaction);
-      k.linkBroken = c.fracture.broken();
-      k.breakTime = c.fracture.breakTime();
-      k.fractureEnergy = c.fracture.energy();
-      k.externalWork = s.energy.externalWork;
-      k.damping = s.energy.damping;
-      k.numerical = s.energy.numerical;
-      if (ContactSystem* contact = c.system.contact()) {
-        contact->committedSlips(k.slipPairs, k.slips);
-        k.contactPotential = contact->committedPotential();
-        k.contactDissipated = contact->dissipated();
-      }
-      if (c.system.comm()->getRank() == 0)
-        writeCheckpoint(c.output.path("checkpoint.h5"), k);
-      c.system.comm()->barrier();
     };
-    const int checkpointInterval = c.model.output.checkpointInterval;
 
     c.progress.start(steps, steps * dt);
     for (int n = first; n < steps; ++n) {
@@ -234,12 +187,7 @@ public:
         s.energy.kinetic = 0.5 * momentum.dot(halfVelocity);
       }
       s.write(n + 1, steps, next, internal);
-      const int signal = s.stopRequested(n + 1);
-      if (signal || (checkpointInterval > 0 && (n + 1) % checkpointInterval == 0 && n + 1 < steps))
-        checkpoint(n + 1, next);
-      if (signal)
-        s.stop("Central Difference", signal, n + 1, steps, next, internal,
-               "; go on with --restart=" + c.model.output.directory + ".failed/checkpoint.h5");
+      s.checkpointOrStop(n + 1, steps, next, dt, internal, addState);
       if (!std::isfinite(s.energy.stored))
         throw SolutionError("Central Difference: the solution became infinite or NaN at step " +
                             std::to_string(n + 1) + " (t = " + std::to_string(next) + " s)");

@@ -2,8 +2,12 @@
 
 #include "fracsim/app/interruption.hpp"
 #include "fracsim/app/simulation.hpp"
+#include "fracsim/input_error.hpp"
+#include "fracsim/io/checkpoint.hpp"
 #include "fracsim/io/run_output.hpp"
+#include "fracsim/io/run_times.hpp"
 #include "fracsim/loads/conditions.hpp"
+#include "fracsim/parallel/contact_system.hpp"
 #include "fracsim/time/fracture_state.hpp"
 
 #include <algorithm>
@@ -104,10 +108,63 @@ bool DynamicState::isTrackedStep(int step, int steps) const {
   return step % context.model.output.trackedInterval == 0 || step == steps;
 }
 
-void DynamicState::stopIfAsked(const std::string& scheme, int step, int steps, double t,
-                               const Vector& internalForce) const {
-  if (const int signal = stopRequested(step))
-    stop(scheme, signal, step, steps, t, internalForce);
+void DynamicState::checkpointOrStop(int step, int steps, double t, double dt,
+                                    const Vector& internalForce,
+                                    const std::function<void(Checkpoint&)>& addState) {
+  const std::string& scheme = context.model.time.type;
+  const int signal = stopRequested(step);
+  const int interval = context.model.output.checkpointInterval;
+  if (signal || (interval > 0 && step % interval == 0 && step < steps)) {
+    TimedScope timed(context.system.runTimes(), RunTimes::Output);
+    auto& system = context.system;
+    Checkpoint k;
+    k.scheme = scheme;
+    k.step = step;
+    k.steps = steps;
+    k.time = t;
+    k.dt = dt;
+    k.numNodes = context.model.lattice.numNodes();
+    k.numLinks = context.model.lattice.numLinks();
+    k.displacement = system.gatherGlobal(d);
+    k.linkBroken = context.fracture.broken();
+    k.breakTime = context.fracture.breakTime();
+    k.fractureEnergy = context.fracture.energy();
+    k.externalWork = energy.externalWork;
+    k.damping = energy.damping;
+    k.numerical = energy.numerical;
+    if (ContactSystem* contact = system.contact()) {
+      contact->committedSlips(k.slipPairs, k.slips);
+      k.contactPotential = contact->committedPotential();
+      k.contactDissipated = contact->dissipated();
+    }
+    addState(k);
+    if (system.comm()->getRank() == 0)
+      writeCheckpoint(context.output.path("checkpoint.h5"), k);
+    system.comm()->barrier();
+  }
+  if (signal)
+    stop(scheme, signal, step, steps, t, internalForce,
+         "; go on with --restart=" + context.model.output.directory + ".failed/checkpoint.h5");
+}
+
+int DynamicState::restoreShared(const Checkpoint& k, double dt, int steps) {
+  if (k.steps != steps || std::abs(k.dt - dt) > 1e-12 * dt) {
+    std::ostringstream message;
+    message << "--restart: the checkpoint belongs to a run of " << k.steps << " steps of " << k.dt
+            << " s; this deck gives " << steps << " steps of " << dt << " s";
+    throw InputError(message.str());
+  }
+  auto& system = context.system;
+  system.scatterOwned(k.displacement, d);
+  context.fracture.restore(k.linkBroken, k.breakTime, k.fractureEnergy);
+  if (ContactSystem* contact = system.contact())
+    contact->restore(k.slipPairs, k.slips, k.contactPotential, k.contactDissipated, k.displacement);
+  energy.externalWork = k.externalWork;
+  energy.damping = k.damping;
+  energy.numerical = k.numerical;
+  if (system.comm()->getRank() == 0)
+    context.log << "fracsim: restarting after step " << k.step << " (t = " << k.time << " s)\n";
+  return k.step;
 }
 
 int DynamicState::stopRequested(int step) const {

@@ -10,6 +10,7 @@
 // force average fails to account for, F_alg . dd - dW).
 
 #include "fracsim/app/simulation.hpp"
+#include "fracsim/io/checkpoint.hpp"
 #include "fracsim/io/parameters.hpp"
 #include "fracsim/io/progress.hpp"
 #include "fracsim/registry.hpp"
@@ -118,9 +119,19 @@ public:
     const auto& map = c.system.ownedMap();
     Vector internal(map), loadMid(map), prescribed(map), x(map), dv(map), increment(map),
         damping(map), vMid(map), falg(map);
+    // A restart takes d_n, v_n and the links and contact of its step.
+    int first = 0;
+    if (c.restart) {
+      const Checkpoint& k = *c.restart;
+      first = s.restoreShared(k, dt, steps);
+      c.system.scatterOwned(requiredState(k, k.velocity, "velocity"), s.v);
+    }
     s.energy.stored = c.system.internalForce(s.d, internal);
     c.system.commitContact();
-    s.write(0, steps, 0.0, internal);
+    s.energy.kinetic = s.kineticEnergy(s.v);
+    if (!c.restart)
+      s.write(0, steps, 0.0, internal);
+    auto addState = [&](Checkpoint& k) { k.velocity = c.system.gatherGlobal(s.v); };
     if (root)
       c.log << "fracsim: energy decaying (" << list.get<std::string>("Internal Force")
             << ", alpha1 " << alpha1 << ", alpha2 " << alpha2 << "), " << steps << " steps of "
@@ -182,11 +193,11 @@ public:
     };
 
     c.progress.start(steps, steps * dt);
-    for (int n = 0; n < steps; ++n) {
+    for (int n = first; n < steps; ++n) {
       const double next = (n + 1) * dt;
       s.advanceCutting("Energy Decaying", n + 1, steps, n * dt, dt, advance, internal);
       s.write(n + 1, steps, next, internal);
-      s.stopIfAsked("Energy Decaying", n + 1, steps, next, internal);
+      s.checkpointOrStop(n + 1, steps, next, dt, internal, addState);
       c.progress.step(n + 1, next);
     }
     c.progress.finish();

@@ -1,6 +1,7 @@
 #include "newmark_family.hpp"
 
 #include "fracsim/app/simulation.hpp"
+#include "fracsim/io/checkpoint.hpp"
 #include "fracsim/io/progress.hpp"
 #include "fracsim/solvers/nonlinear_solver.hpp"
 #include "fracsim/time/fracture_state.hpp"
@@ -95,15 +96,32 @@ void runNewmarkFamily(IntegratorContext& c, const NewmarkCoefficients& k,
   Vector internal(map), damping(map), load(map), nextLoad(map), prescribed(map), x(map), a1(map),
       v1(map), nextInternal(map), nextDamping(map), increment(map), mean(map);
 
+  // A restart takes d_n, v_n, a_n and the links and contact of its step; the forces at t_n
+  // follow from them.
+  int first = 0;
+  if (c.restart) {
+    const Checkpoint& saved = *c.restart;
+    first = s.restoreShared(saved, dt, steps);
+    c.system.scatterOwned(requiredState(saved, saved.velocity, "velocity"), s.v);
+    c.system.scatterOwned(requiredState(saved, saved.acceleration, "acceleration"), s.a);
+  }
   s.energy.stored = c.system.internalForce(s.d, internal);
   c.system.commitContact();
   s.dampingForce(s.v, damping);
-  s.externalForce(0.0, load);
-  // a_0 = M^-1 (P_0 - F_0 - C v_0).
-  s.a.update(1.0, load, -1.0, internal, 0.0);
-  s.a.update(-1.0, damping, 1.0);
-  s.a.elementWiseMultiply(1.0, s.inverseMass, s.a, 0.0);
-  s.write(0, steps, 0.0, internal);
+  // t_n as the step that reached it computed it, so that a restart goes on bit for bit.
+  s.externalForce(first > 0 ? (first - 1) * dt + dt : 0.0, load);
+  s.energy.kinetic = s.kineticEnergy(s.v);
+  if (!c.restart) {
+    // a_0 = M^-1 (P_0 - F_0 - C v_0).
+    s.a.update(1.0, load, -1.0, internal, 0.0);
+    s.a.update(-1.0, damping, 1.0);
+    s.a.elementWiseMultiply(1.0, s.inverseMass, s.a, 0.0);
+    s.write(0, steps, 0.0, internal);
+  }
+  auto addState = [&](Checkpoint& checkpoint) {
+    checkpoint.velocity = c.system.gatherGlobal(s.v);
+    checkpoint.acceleration = c.system.gatherGlobal(s.a);
+  };
   if (root)
     c.log << "fracsim: " << scheme << " (alpha " << k.alpha << ", beta " << k.beta << ", gamma "
           << k.gamma << "), " << steps << " steps of " << dt << " s\n";
@@ -182,11 +200,11 @@ void runNewmarkFamily(IntegratorContext& c, const NewmarkCoefficients& k,
   };
 
   c.progress.start(steps, steps * dt);
-  for (int n = 0; n < steps; ++n) {
+  for (int n = first; n < steps; ++n) {
     const double next = (n + 1) * dt;
     s.advanceCutting(scheme, n + 1, steps, n * dt, dt, advance, internal);
     s.write(n + 1, steps, next, internal);
-    s.stopIfAsked(scheme, n + 1, steps, next, internal);
+    s.checkpointOrStop(n + 1, steps, next, dt, internal, addState);
     c.progress.step(n + 1, next);
   }
   c.progress.finish();

@@ -1,7 +1,7 @@
 #pragma once
-// Checkpoints: the complete state of a central-difference run after a step, in global
-// numbering (so a run may restart on another number of ranks), in an HDF5 file written
-// atomically (a temporary file, then a rename). `fracsim --restart=FILE` continues from one.
+// Checkpoints: the complete state of a dynamic run after a step, in global numbering (so a run may
+// restart on another number of ranks), in an HDF5 file written atomically (a temporary file, then a
+// rename). `fracsim --restart=FILE` continues from one.
 
 #include <cstdint>
 #include <string>
@@ -9,18 +9,22 @@
 
 namespace fracsim {
 
-/// The state a central-difference run needs to go on exactly as if it had not stopped.
+/// The state a dynamic run needs to go on as if it had not stopped (exactly for central
+/// differences, to the Newton tolerance for the implicit schemes).
 struct Checkpoint {
-  int step = 0;      ///< steps taken
-  int steps = 0;     ///< steps of the whole run
-  double time = 0.0; ///< t after `step` steps [s]
-  double dt = 0.0;   ///< the run's time step [s]
-  int numNodes = 0;  ///< of the lattice the state belongs to
+  std::string scheme = "Central Difference"; ///< the Time Integrator/Type that wrote it
+  int step = 0;                              ///< steps taken
+  int steps = 0;                             ///< steps of the whole run
+  double time = 0.0;                         ///< t after `step` steps [s]
+  double dt = 0.0;                           ///< the run's time step [s]
+  int numNodes = 0;                          ///< of the lattice the state belongs to
   int numLinks = 0;
   std::vector<double> displacement; ///< d_n, 3 per node [m, m, rad]
-  std::vector<double> halfVelocity; ///< v_{n+1/2}, 3 per node
-  std::vector<double> external;     ///< F_ext(t_n), 3 per node
-  std::vector<double> reaction;     ///< support reactions at t_n, 3 per node
+  std::vector<double> halfVelocity; ///< central differences: v_{n+1/2}, 3 per node
+  std::vector<double> external;     ///< central differences: F_ext(t_n), 3 per node
+  std::vector<double> reaction;     ///< central differences: support reactions at t_n
+  std::vector<double> velocity;     ///< implicit schemes: v_n, 3 per node
+  std::vector<double> acceleration; ///< Newmark and HHT-alpha: a_n, 3 per node
   std::vector<char> linkBroken;     ///< per link
   std::vector<double> breakTime;    ///< per link [s]
   double fractureEnergy = 0.0;      ///< [J]
@@ -36,5 +40,10 @@ void writeCheckpoint(const std::string& path, const Checkpoint& checkpoint);
 
 /// Reads a checkpoint; InputError naming the file when it cannot be read or is not one.
 Checkpoint readCheckpoint(const std::string& path);
+
+/// `vector` of `checkpoint` (named `name` in the file), which the restarting scheme needs;
+/// InputError naming --restart when the checkpoint does not hold it.
+const std::vector<double>& requiredState(const Checkpoint& checkpoint,
+                                         const std::vector<double>& vector, const char* name);
 
 } // namespace fracsim

@@ -13,6 +13,8 @@
 
 namespace fracsim {
 
+struct Checkpoint;
+
 /// Displacement, velocity and acceleration of the owned dofs, and the run's fixed operators.
 class DynamicState {
 public:
@@ -60,16 +62,22 @@ public:
   /// whatever the step: the last state of a run that stops.
   void writeNow(double t, const Vector& internalForce, bool fields = true,
                 bool tracked = true) const;
-  /// After step `step` of `steps` (written as usual): when SIGINT or SIGTERM asked for a stop,
-  /// writes what that step did not and throws Interrupted naming `scheme` and the time.
-  void stopIfAsked(const std::string& scheme, int step, int steps, double t,
-                   const Vector& internalForce) const;
   /// The signal that asked to stop after step `step` (collective: every rank, every step), or 0.
   int stopRequested(int step) const;
   /// Stops after step `step`: writes what that step did not, then throws Interrupted naming
   /// `scheme`, the signal and the time, followed by `more`.
   [[noreturn]] void stop(const std::string& scheme, int signal, int step, int steps, double t,
                          const Vector& internalForce, const std::string& more = "") const;
+
+  /// After step `step` of `steps` of `dt` (written as usual): writes checkpoint.h5 when
+  /// Output/Checkpoint Interval asks for one or SIGINT/SIGTERM asked to stop (`addState` adds the
+  /// scheme's own vectors to the shared state), then stops if asked (collective).
+  void checkpointOrStop(int step, int steps, double t, double dt, const Vector& internalForce,
+                        const std::function<void(Checkpoint&)>& addState);
+  /// Takes the state every scheme shares (d, links, energy accumulators, contact) from the
+  /// checkpoint of a run of the same `steps` of `dt`, which it checks; returns the step it was
+  /// written after.
+  int restoreShared(const Checkpoint& checkpoint, double dt, int steps);
 
   /// 2 / omega_max for the lumped mass and K0, with omega_max^2 bounded from above by the
   /// Gershgorin bound of M^-1/2 K0 M^-1/2 over the free dofs (a guaranteed bound, exact for one
