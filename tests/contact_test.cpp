@@ -202,7 +202,6 @@ using fracsim::testing::readCsv;
 /// Runs a deck that must run.
 constexpr auto run = fracsim::testing::runDeckChecked;
 
-
 /// Two 1 cm cells thrown at each other by `integrator` (a Time Integrator list's body).
 std::string bounceDeck(const std::string& integrator) {
   return R"xml(<ParameterList name="fracsim">
@@ -256,6 +255,38 @@ TEST(ContactDeck, TwoCellsBounceElasticallyWithoutPassingThrough) {
   // The cells move apart at their speeds: u grows by 1 m/s after the bounce.
   EXPECT_LT(tracked[tracked.size() - 2][2], 0.0);
   EXPECT_GT(tracked.back()[2], 0.0);
+}
+
+TEST(ContactDeck, AStepAboveTheContactsCriticalStepIsCaughtAsEnergyFromNowhere) {
+  // The same collision with dt = 4 us: the contact spring (omega = 9.1e5 rad/s) needs dt below
+  // 2 / omega = 2.2 us, and the links' critical step (none here) cannot say so. The leapfrog
+  // throws the cells apart with 150 times their energy at step 2: the run must stop there,
+  // naming the step and what to change, with that state as its last output.
+  const auto dir = scratch("unstable");
+  std::string message;
+  const int status = fracsim::testing::runDeckIn(
+      dir, bounceDeck(R"xml(<Parameter name="Type" type="string" value="Central Difference"/>
+    <Parameter name="Time Step" type="double" value="4.0e-6"/>
+    <Parameter name="Final Time" type="double" value="1.0e-4"/>)xml"),
+      &message);
+  EXPECT_NE(status, 0);
+  EXPECT_NE(message.find("Central Difference: unstable at step 2 of 25 (t = 8e-06 s)"),
+            std::string::npos)
+      << message;
+  EXPECT_NE(message.find("Contact/Penalty Stiffness"), std::string::npos) << message;
+  const auto energy = readCsv(dir / "results.failed" / "energy.csv");
+  ASSERT_EQ(energy.size(), 2u); // t = 0 and the stop (the output interval is 5 steps)
+  EXPECT_DOUBLE_EQ(energy.back()[0], 8.0e-6);
+  EXPECT_GT(energy.back()[1], 100.0 * energy.front()[1]);
+  EXPECT_FALSE(fs::exists(dir / "results"));
+
+  // Half the contact's critical step runs to the end.
+  const auto stable = scratch("stable");
+  EXPECT_EQ(
+      run(stable, bounceDeck(R"xml(<Parameter name="Type" type="string" value="Central Difference"/>
+    <Parameter name="Time Step" type="double" value="1.0e-6"/>
+    <Parameter name="Final Time" type="double" value="1.0e-4"/>)xml")),
+      0);
 }
 
 TEST(ContactDeck, NotchedBarCrackClosesAndCarriesCompression) {

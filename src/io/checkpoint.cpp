@@ -82,6 +82,8 @@ void writeCheckpoint(const std::string& path, const Checkpoint& c) {
   writeScalar(file, "external_work", c.externalWork);
   writeScalar(file, "damping", c.damping);
   writeScalar(file, "numerical", c.numerical);
+  writeScalar(file, "initial_energy", c.initialEnergy);
+  writeScalar(file, "start_up_error", c.startUpError);
   writeArray(file, "contact_slip_pairs", H5T_NATIVE_UINT64, c.slipPairs.data(), c.slipPairs.size());
   writeArray(file, "contact_slips", H5T_NATIVE_DOUBLE, c.slips.data(), c.slips.size());
   writeScalar(file, "contact_potential", c.contactPotential);
@@ -126,6 +128,10 @@ Checkpoint readCheckpoint(const std::string& path) {
     c.externalWork = readScalar(file, "external_work", path);
     c.damping = readScalar(file, "damping", path);
     c.numerical = readScalar(file, "numerical", path);
+    if (H5Lexists(file, "initial_energy", H5P_DEFAULT) > 0)
+      c.initialEnergy = readScalar(file, "initial_energy", path);
+    if (H5Lexists(file, "start_up_error", H5P_DEFAULT) > 0)
+      c.startUpError = readScalar(file, "start_up_error", path);
     c.slipPairs = readArray<std::uint64_t>(file, "contact_slip_pairs", H5T_NATIVE_UINT64, path);
     c.slips = readArray<double>(file, "contact_slips", H5T_NATIVE_DOUBLE, path);
     c.contactPotential = readScalar(file, "contact_potential", path);

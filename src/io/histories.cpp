@@ -65,13 +65,11 @@ EnergyHistory::EnergyHistory(const std::string& path, bool active)
 
 void EnergyHistory::write(double time, const EnergyTerms& e) {
   if (first_) {
-    initialEnergy_ = e.kinetic + e.stored + e.contact;
+    initialEnergy_ = e.held();
     first_ = false;
   }
-  const double balance = e.kinetic + e.stored + e.contact + e.damping + e.fracture + e.numerical -
-                         e.externalWork - initialEnergy_;
   file_.row({time, e.kinetic, e.stored, e.contact, e.externalWork, e.damping, e.fracture,
-             e.numerical, balance});
+             e.numerical, e.balanceError(initialEnergy_)});
 }
 
 void EnergyHistory::continueFrom(const std::string& previous, double until, double period) {

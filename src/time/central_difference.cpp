@@ -99,6 +99,7 @@ public:
       c.system.scatterOwned(requiredState(k, k.external, "external_force"), external);
       c.system.scatterOwned(requiredState(k, k.reaction, "reaction"), reaction);
     } else {
+      s.initialEnergy = s.currentEnergy().held();
       s.write(0, steps, 0.0, internal);
     }
     // The leapfrog's own state beside the shared one.
@@ -177,20 +178,19 @@ public:
       reaction.update(1.0, nextReaction, 0.0);
       external.update(1.0, nextExternal, 0.0);
 
+      // The leapfrog's own kinetic energy, 1/2 v_{n-1/2}' M v_{n+1/2}: with it the energy of a
+      // linear lattice is conserved exactly (the mean velocity's is off by (omega dt / 2)^2).
+      // Every step needs it: an instability shows first as energy from nowhere.
+      momentum.elementWiseMultiply(1.0, s.mass, previousHalf, 0.0);
+      s.energy.kinetic = 0.5 * momentum.dot(halfVelocity);
       if (s.isFieldStep(n + 1, steps)) {
         // Velocity at t_{n+1} as the mean of the half steps around it.
         s.v.update(0.5, previousHalf, 0.5, halfVelocity, 0.0);
         s.a.update(1.0, accelerationNext, 0.0);
-        // The leapfrog's own kinetic energy, 1/2 v_{n-1/2}' M v_{n+1/2}: with it the energy of a
-        // linear lattice is conserved exactly (the mean velocity's is off by (omega dt / 2)^2).
-        momentum.elementWiseMultiply(1.0, s.mass, previousHalf, 0.0);
-        s.energy.kinetic = 0.5 * momentum.dot(halfVelocity);
       }
       s.write(n + 1, steps, next, internal);
+      s.stopIfUnstable("Central Difference", n + 1, steps, next, dt, internal);
       s.checkpointOrStop(n + 1, steps, next, dt, internal, addState);
-      if (!std::isfinite(s.energy.stored))
-        throw SolutionError("Central Difference: the solution became infinite or NaN at step " +
-                            std::to_string(n + 1) + " (t = " + std::to_string(next) + " s)");
       c.progress.step(n + 1, next);
     }
     c.progress.finish();

@@ -132,6 +132,8 @@ void DynamicState::checkpointOrStop(int step, int steps, double t, double dt,
     k.externalWork = energy.externalWork;
     k.damping = energy.damping;
     k.numerical = energy.numerical;
+    k.initialEnergy = initialEnergy;
+    k.startUpError = startUpError;
     if (ContactSystem* contact = system.contact()) {
       contact->committedSlips(k.slipPairs, k.slips);
       k.contactPotential = contact->committedPotential();
@@ -162,6 +164,8 @@ int DynamicState::restoreShared(const Checkpoint& k, double dt, int steps) {
   energy.externalWork = k.externalWork;
   energy.damping = k.damping;
   energy.numerical = k.numerical;
+  initialEnergy = k.initialEnergy;
+  startUpError = k.startUpError;
   if (system.comm()->getRank() == 0)
     context.log << "fracsim: restarting after step " << k.step << " (t = " << k.time << " s)\n";
   return k.step;
@@ -230,6 +234,46 @@ void DynamicState::write(int step, int steps, double t, const Vector& internalFo
   writeNow(t, internalForce, isFieldStep(step, steps), isTrackedStep(step, steps));
 }
 
+EnergyTerms DynamicState::currentEnergy() const {
+  EnergyTerms terms = energy;
+  terms.fracture = context.fracture.energy();
+  terms.contact = context.system.contactEnergy();
+  return terms;
+}
+
+void DynamicState::stopIfUnstable(const std::string& scheme, int step, int steps, double t,
+                                  double dt, const Vector& internalForce) {
+  const EnergyTerms terms = currentEnergy();
+  const double error = terms.balanceError(initialEnergy);
+  if (step == 1 && std::isfinite(error))
+    startUpError = error;
+  // A stable run's error is a small fraction of what it was given (2e-3 for the scabbing deck
+  // with fracture and contact); an unstable one exceeds it within a few steps.
+  const double given =
+      initialEnergy + std::max(0.0, terms.externalWork) + std::max(0.0, startUpError);
+  const double created = error - startUpError;
+  const bool finite = std::isfinite(terms.held()) && std::isfinite(error);
+  if (finite && !(created > given))
+    return;
+  writeNow(t, internalForce, !isFieldStep(step, steps), !isTrackedStep(step, steps));
+  std::ostringstream message;
+  message.precision(6);
+  message << scheme << ": ";
+  if (finite)
+    message << "unstable at step " << step << " of " << steps << " (t = " << t
+            << " s): the lattice gained " << created << " J from nowhere, more than the " << given
+            << " J its initial state, loads and supports gave it";
+  else
+    message << "the solution became infinite or NaN at step " << step << " of " << steps
+            << " (t = " << t << " s)";
+  message << "; the step of " << dt
+          << " s exceeds the critical step of the stiffness reached (the critical step is that "
+             "of the initial stiffness; contact and large rotations stiffen the lattice): use a "
+             "smaller Time Integrator/Time Step (or Central Difference/Time Step Fraction) or "
+             "Contact/Penalty Stiffness. The state at that step is the last output";
+  throw SolutionError(message.str());
+}
+
 void DynamicState::writeNow(double t, const Vector& internalForce, bool fields,
                             bool tracked) const {
   StepState state;
@@ -246,9 +290,7 @@ void DynamicState::writeNow(double t, const Vector& internalForce, bool fields,
   state.velocity = &velocity;
   state.internalForce = &force;
   state.linkBroken = &context.fracture.broken();
-  state.energy = energy;
-  state.energy.fracture = context.fracture.energy();
-  state.energy.contact = context.system.contactEnergy();
+  state.energy = currentEnergy();
   context.output.write(state);
 }
 

@@ -29,6 +29,8 @@ struct Checkpoint {
   std::vector<double> breakTime;    ///< per link [s]
   double fractureEnergy = 0.0;      ///< [J]
   double externalWork = 0.0, damping = 0.0, numerical = 0.0; ///< energy accumulators [J]
+  double initialEnergy = 0.0;                                ///< what the lattice held at t = 0 [J]
+  double startUpError = 0.0;                                 ///< the balance error after step 1 [J]
   std::vector<std::uint64_t> slipPairs; ///< contact pairs with a committed friction slip
   std::vector<double> slips;            ///< their slips [m]
   double contactPotential = 0.0, contactDissipated = 0.0; ///< committed contact energies [J]

@@ -37,15 +37,21 @@ struct EnergyTerms {
   double damping = 0.0;      ///< dissipated by Rayleigh damping
   double fracture = 0.0;     ///< stored in links when they broke
   double numerical = 0.0;    ///< dissipated by the integrator itself
+
+  /// What the lattice holds: kinetic + stored + contact [J].
+  double held() const { return kinetic + stored + contact; }
+  /// What no term explains, given the energy E0 held at t = 0: held + damping + fracture +
+  /// numerical - external work - E0 [J].
+  double balanceError(double initialEnergy) const {
+    return held() + damping + fracture + numerical - externalWork - initialEnergy;
+  }
 };
 
 /// energy.csv: time,kinetic,stored,contact,external_work,damping,fracture,numerical,balance_error.
 class EnergyHistory {
 public:
   EnergyHistory(const std::string& path, bool active);
-  /// Appends a row; the balance error is what no term explains:
-  /// kinetic + stored + contact + damping + fracture + numerical - external_work - E0,
-  /// with E0 the kinetic + stored + contact energy of the first row.
+  /// Appends a row with its EnergyTerms::balanceError, E0 being what the first row held.
   void write(double time, const EnergyTerms& terms);
   /// Continues the energy.csv of the run a restart continues, up to time `until`: its rows, and
   /// its first row's energy as E0 of the balance.

@@ -29,7 +29,12 @@ public:
   std::vector<int> constrainedRows;         ///< local rows of the owned constrained dofs
   Teuchos::RCP<CrsMatrix> initialStiffness; ///< K0 (constrained rows and columns removed)
   double rayleighMass = 0.0, rayleighStiffness = 0.0;
-  EnergyTerms energy;
+  EnergyTerms energy;         ///< accumulated terms; fracture and contact live
+                              ///< in their owners (currentEnergy() has them all)
+  double initialEnergy = 0.0; ///< what the lattice held at t = 0 [J]
+  /// The balance error after step 1: what a prescribed velocity at t = 0 gives the lattice
+  /// outside the balance (the impulse of the supports at t = 0 has no reaction to book) [J].
+  double startUpError = 0.0;
   int cutSteps = 0; ///< steps advanceCutting() took in sub-steps so far
 
   /// External forces at time t into `force`.
@@ -44,6 +49,16 @@ public:
   /// start-of-step internal force and stored energy; returns whether any broke (the step must
   /// then be solved again).
   bool breakLinksAndRefresh(const Vector& x, double t, Vector& internal);
+  /// Every energy term now, fracture and contact included.
+  EnergyTerms currentEnergy() const;
+  /// Throws SolutionError (after writing the state) when the solution is not finite, or when
+  /// the lattice gained more energy from nowhere since step 1 (balance error minus
+  /// startUpError) than its initial state, loads and supports gave it: what an explicit
+  /// scheme does when the step exceeds the critical step of the stiffness reached (contact,
+  /// large rotations), long before the numbers overflow. `scheme`, the step and the time are
+  /// named. At step 1 it records startUpError instead.
+  void stopIfUnstable(const std::string& scheme, int step, int steps, double t, double dt,
+                      const Vector& internalForce);
   /// Kinetic energy 1/2 v' M v of the owned dofs, summed over ranks [J].
   double kineticEnergy(const Vector& velocity) const;
   /// Damping force C v into `force`.
