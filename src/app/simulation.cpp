@@ -1,5 +1,6 @@
 #include "fracsim/app/simulation.hpp"
 
+#include "fracsim/app/failure.hpp"
 #include "fracsim/app/interruption.hpp"
 #include "fracsim/geometry/geometry_source.hpp"
 #include "fracsim/input_error.hpp"
@@ -222,33 +223,39 @@ int runCommandLine(int argc, char* argv[], std::ostream& out, std::ostream& err)
     return 2;
   }
   installStopHandlers();
+  // Failures are agreed on over a communicator of their own (see everyRankFailed).
+  static MPI_Comm failureComm = [] {
+    MPI_Comm comm;
+    MPI_Comm_dup(MPI_COMM_WORLD, &comm);
+    return comm;
+  }();
+  // One message from rank 0 when every rank failed alike; otherwise the failing rank names
+  // itself and takes the others down, which would wait for it in their next collective call.
+  auto fail = [&](int exitStatus, const std::string& kind, const char* what) {
+    if (everyRankFailed(failureComm, kFailureAgreementSeconds)) {
+      if (root)
+        err << "fracsim: " << kind << (kind.empty() ? "" : ": ") << what << "\n";
+      return exitStatus;
+    }
+    err << "fracsim: " << (kind.empty() ? "stopped" : kind) << " on rank "
+        << rankOf(MPI_COMM_WORLD) << " alone: " << what << "\n"
+        << std::flush;
+    MPI_Abort(MPI_COMM_WORLD, exitStatus);
+    return exitStatus;
+  };
   try {
     return runDeck(deckPath, MPI_COMM_WORLD, out, quiet ? nullptr : &std::cerr,
                    isatty(fileno(stderr)) != 0, restartPath);
   } catch (const InputError& e) {
-    if (root)
-      err << "fracsim: error: " << e.what() << "\n";
-    return 1;
+    return fail(1, "error", e.what());
   } catch (const SolutionError& e) {
-    if (root)
-      err << "fracsim: the run failed: " << e.what() << "\n";
-    return 4;
+    return fail(4, "the run failed", e.what());
   } catch (const Interrupted& e) {
     if (root)
-      err << "\nfracsim: " << e.what() << "\n";
-    return 128 + e.signal();
+      err << "\n";
+    return fail(128 + e.signal(), "", e.what());
   } catch (const std::exception& e) {
-    // An internal error may strike one rank only: it speaks for itself and takes the others
-    // down, which would otherwise wait for it in the next collective call.
-    int size = 1;
-    MPI_Comm_size(MPI_COMM_WORLD, &size);
-    err << "fracsim: internal error";
-    if (size > 1)
-      err << " on rank " << rankOf(MPI_COMM_WORLD);
-    err << ": " << e.what() << "\n" << std::flush;
-    if (size > 1)
-      MPI_Abort(MPI_COMM_WORLD, 3);
-    return 3;
+    return fail(3, "internal error", e.what());
   }
 }
 
