@@ -12,8 +12,8 @@ bool everyRankFailed(MPI_Comm comm, double timeoutSeconds) {
     return true;
   MPI_Request request;
   MPI_Ibarrier(comm, &request);
-  const auto deadline = std::chrono::steady_clock::now() +
-                        std::chrono::duration<double>(timeoutSeconds);
+  const auto deadline =
+      std::chrono::steady_clock::now() + std::chrono::duration<double>(timeoutSeconds);
   while (true) {
     int done = 0;
     MPI_Test(&request, &done, MPI_STATUS_IGNORE);

@@ -141,7 +141,7 @@ int runDeck(const std::string& deckPath, MPI_Comm comm, std::ostream& log,
   output.setRunTimes(&times);
   if (restart) {
     const std::string previous = std::filesystem::path(restartPath).parent_path().string();
-    output.continueFrom(previous.empty() ? "." : previous, restart->time,
+    output.continueFrom(previous.empty() ? "." : previous, restart->step, restart->time,
                         model.output.interval * restart->dt,
                         model.output.trackedInterval * restart->dt);
     // The checkpoint goes with the run: if this one fails too, its DIR.failed (which may be the
@@ -237,8 +237,8 @@ int runCommandLine(int argc, char* argv[], std::ostream& out, std::ostream& err)
         err << "fracsim: " << kind << (kind.empty() ? "" : ": ") << what << "\n";
       return exitStatus;
     }
-    err << "fracsim: " << (kind.empty() ? "stopped" : kind) << " on rank "
-        << rankOf(MPI_COMM_WORLD) << " alone: " << what << "\n"
+    err << "fracsim: " << (kind.empty() ? "stopped" : kind) << " on rank " << rankOf(MPI_COMM_WORLD)
+        << " alone: " << what << "\n"
         << std::flush;
     MPI_Abort(MPI_COMM_WORLD, exitStatus);
     return exitStatus;

@@ -115,9 +115,12 @@ struct FieldWriter::Impl {
   std::vector<Point2> vertexArm;
   std::vector<double> times;
   std::streamoff xdmfBodyEnd = 0; ///< where the closing tags start in fields.xdmf
+  std::string earlierGrids;       ///< the steps of the run a restart continues
 
   /// Appends the newest step's grids to fields.xdmf and closes the file again: O(1) per step.
   void appendXdmfStep();
+  /// Appends `grids` to fields.xdmf (started with its header and earlierGrids when new).
+  void writeXdmf(const std::string& grids);
 };
 
 FieldWriter::FieldWriter(MPI_Comm comm, const std::string& h5Path, const std::string& xdmfPath,
@@ -305,19 +308,19 @@ void FieldWriter::write(const FieldStep& step) {
     s.appendXdmfStep();
 }
 
+void FieldWriter::continueSeries(const std::string& grids) {
+  // Written at once: a restart that fails before its first step still leaves the series whole.
+  impl_->earlierGrids = grids;
+  if (impl_->rank == 0)
+    impl_->writeXdmf("");
+}
+
 void FieldWriter::Impl::appendXdmfStep() {
-  static const std::string tail = "  </Grid>\n </Domain>\n</Xdmf>\n";
   std::ostringstream x;
   x.precision(17);
   const std::size_t k = times.size() - 1;
-  if (k == 0)
-    x << "<?xml version=\"1.0\" ?>\n<!DOCTYPE Xdmf SYSTEM \"Xdmf.dtd\" []>\n<Xdmf "
-         "Version=\"2.0\">\n"
-      << " <Domain>\n  <Grid Name=\"fracsim\" GridType=\"Collection\" "
-         "CollectionType=\"Temporal\">\n";
   const std::string& f = h5Name;
   {
-
     char step[32];
     std::snprintf(step, sizeof step, "/step_%06zu/", k);
     const std::string g = step;
@@ -363,8 +366,21 @@ void FieldWriter::Impl::appendXdmfStep() {
     }
     x << "   </Grid>\n";
   }
+  writeXdmf(x.str());
+}
+
+void FieldWriter::Impl::writeXdmf(const std::string& grids) {
+  static const std::string tail = "  </Grid>\n </Domain>\n</Xdmf>\n";
+  std::ostringstream x;
+  if (xdmfBodyEnd == 0)
+    x << "<?xml version=\"1.0\" ?>\n<!DOCTYPE Xdmf SYSTEM \"Xdmf.dtd\" []>\n<Xdmf "
+         "Version=\"2.0\">\n"
+      << " <Domain>\n  <Grid Name=\"fracsim\" GridType=\"Collection\" "
+         "CollectionType=\"Temporal\">\n"
+      << earlierGrids;
+  x << grids;
   std::fstream out;
-  if (k == 0) {
+  if (xdmfBodyEnd == 0) {
     out.open(xdmfPath, std::ios::out | std::ios::trunc);
   } else {
     out.open(xdmfPath, std::ios::in | std::ios::out);

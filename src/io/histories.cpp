@@ -30,6 +30,12 @@ void CsvFile::row(const std::vector<double>& values) {
   out_ << '\n' << std::flush;
 }
 
+bool isContinuedOutput(double t, double until, double period) {
+  if (t > until + 1e-9 * std::abs(until))
+    return false;
+  return period <= 0.0 || std::abs(t / period - std::round(t / period)) <= 1e-6;
+}
+
 std::vector<double> CsvFile::copyRows(const std::string& previous, double until, double period) {
   std::vector<double> first;
   if (!active_)
@@ -40,12 +46,9 @@ std::vector<double> CsvFile::copyRows(const std::string& previous, double until,
   std::string line;
   std::getline(in, line); // the header, written already
   // Rows are in time order; the last kept is the checkpoint's own step.
-  const double limit = until + 1e-9 * std::abs(until);
   while (std::getline(in, line)) {
     const double t = std::strtod(line.c_str(), nullptr);
-    if (t > limit)
-      break;
-    if (period > 0.0 && std::abs(t / period - std::round(t / period)) > 1e-6)
+    if (!isContinuedOutput(t, until, period))
       continue;
     if (first.empty()) {
       std::stringstream fields(line);

@@ -78,6 +78,39 @@ struct RunOutput::Impl {
   }
 };
 
+namespace {
+
+/// The <Grid> elements of the steps of a previous fields.xdmf that a restart at time `until`
+/// continues (isContinuedOutput), their fields.h5 references turned to `h5Copy`; `usesOwn`
+/// tells whether any step was in that fields.h5 (rather than in the files of earlier restarts).
+std::string continuedGrids(const std::string& xdmf, double until, double period,
+                           const std::string& h5Copy, bool& usesOwn) {
+  usesOwn = false;
+  static const std::string open = "   <Grid Name=\"step ", close = "\n   </Grid>\n",
+                           time = "<Time Value=\"", reference = ">fields.h5:";
+  std::string grids;
+  for (std::size_t at = xdmf.find(open); at != std::string::npos; at = xdmf.find(open, at)) {
+    const std::size_t end = xdmf.find(close, at);
+    if (end == std::string::npos)
+      break;
+    std::string grid = xdmf.substr(at, end + close.size() - at);
+    at = end + close.size();
+    const std::size_t t = grid.find(time);
+    if (t == std::string::npos ||
+        !isContinuedOutput(std::strtod(grid.c_str() + t + time.size(), nullptr), until, period))
+      continue;
+    for (std::size_t r = grid.find(reference); r != std::string::npos;
+         r = grid.find(reference, r + 1)) {
+      grid.replace(r + 1, reference.size() - 2, h5Copy);
+      usesOwn = true;
+    }
+    grids += grid;
+  }
+  return grids;
+}
+
+} // namespace
+
 RunOutput::RunOutput(const Model& model, const OutputDirectory& directory,
                      const std::vector<int>& ownedNodes, const std::vector<int>& ownedLinks,
                      MPI_Comm comm) {
@@ -92,8 +125,8 @@ std::string RunOutput::path(const std::string& name) const {
   return impl_->outputDirectory.file(name);
 }
 
-void RunOutput::continueFrom(const std::string& previous, double until, double fieldPeriod,
-                             double trackedPeriod) {
+void RunOutput::continueFrom(const std::string& previous, int untilStep, double until,
+                             double fieldPeriod, double trackedPeriod) {
   Impl& s = *impl_;
   namespace fs = std::filesystem;
   const fs::path from(previous);
@@ -113,15 +146,27 @@ void RunOutput::continueFrom(const std::string& previous, double until, double f
                     fs::copy_options::overwrite_existing);
     ++s.nextSnapshot;
   }
-  if (s.rank == 0 && fs::exists(from / "fields.h5")) {
-    fs::copy_file(from / "fields.h5", s.outputDirectory.file("fields_until_restart.h5"),
-                  fs::copy_options::overwrite_existing);
+  if (fs::exists(from / "fields.xdmf")) {
+    // The previous run's own steps move to a file named by the restart step; those of earlier
+    // restarts keep their names, so a chain of restarts is still one series. (A restart that
+    // failed before its first step has no steps of its own: its fields.h5 is not copied.)
+    const std::string ownCopy = "fields_until_step_" + std::to_string(untilStep) + ".h5";
     std::ifstream in(from / "fields.xdmf");
-    std::string xdmf((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
-    for (std::size_t at = xdmf.find("fields.h5:"); at != std::string::npos;
-         at = xdmf.find("fields.h5:", at + 1))
-      xdmf.replace(at, 9, "fields_until_restart.h5");
-    std::ofstream(s.outputDirectory.file("fields_until_restart.xdmf")) << xdmf;
+    const std::string xdmf((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+    bool usesOwn = false;
+    const std::string grids = continuedGrids(xdmf, until, fieldPeriod, ownCopy, usesOwn);
+    if (s.rank == 0) {
+      for (const auto& entry : fs::directory_iterator(from)) {
+        const std::string name = entry.path().filename().string();
+        if (name.rfind("fields_until_step_", 0) == 0 && !(usesOwn && name == ownCopy))
+          fs::copy_file(entry.path(), s.outputDirectory.file(name),
+                        fs::copy_options::overwrite_existing);
+      }
+      if (usesOwn)
+        fs::copy_file(from / "fields.h5", s.outputDirectory.file(ownCopy),
+                      fs::copy_options::overwrite_existing);
+    }
+    s.fields.continueSeries(grids);
   }
   MPI_Barrier(s.comm);
 }

@@ -38,6 +38,11 @@ public:
   /// Appends one step to fields.h5 (flushed) and rewrites fields.xdmf to list it.
   void write(const FieldStep& step);
 
+  /// Makes fields.xdmf begin with `grids`, the <Grid> elements of the steps of the run a
+  /// restart continues (their data stay in that run's files), so that ParaView sees one time
+  /// series; call before the first write.
+  void continueSeries(const std::string& grids);
+
 private:
   struct Impl;
   std::unique_ptr<Impl> impl_;

@@ -10,6 +10,11 @@
 
 namespace fracsim {
 
+/// Whether an output at time t of the run a restart continues is one of its output steps up to
+/// the restart time `until`: t <= until and, with a period, t a multiple of it (the extra row
+/// a stopped run wrote at its last step is not) [s].
+bool isContinuedOutput(double t, double until, double period);
+
 /// A CSV file written row by row and flushed after each row, so that a crash loses no row.
 class CsvFile {
 public:

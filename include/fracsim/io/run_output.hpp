@@ -45,11 +45,13 @@ public:
   /// Charges the writing to `times` from now on (null: not timed).
   void setRunTimes(RunTimes* times);
 
-  /// Starts from the outputs of the run a restart continues, in `previous`, up to time `until`
-  /// [s]: its energy, tracked and force-displacement rows at the output steps (every
-  /// `fieldPeriod` and `trackedPeriod` seconds), its crack pictures, and its fields as
-  /// fields_until_restart.h5 and .xdmf (rank 0 copies; collective).
-  void continueFrom(const std::string& previous, double until, double fieldPeriod,
+  /// Starts from the outputs of the run a restart continues, in `previous`, up to step
+  /// `untilStep` at time `until` [s]: its energy, tracked and force-displacement rows at the
+  /// output steps (every `fieldPeriod` and `trackedPeriod` seconds), its crack pictures, and its
+  /// fields: its fields.h5 becomes fields_until_step_<untilStep>.h5 (with the files of earlier
+  /// restarts beside it), and fields.xdmf lists its output steps before this run's (rank 0
+  /// copies; collective).
+  void continueFrom(const std::string& previous, int untilStep, double until, double fieldPeriod,
                     double trackedPeriod);
 
   /// The path of file `name` in the run's results folder.
