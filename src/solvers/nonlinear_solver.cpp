@@ -198,6 +198,10 @@ Teuchos::ParameterList defaultLinearSolver(int ranks) {
   if (ranks == 1) {
     list.set("Linear Solver Type", "Amesos2");
     list.set("Preconditioner Type", "None");
+    // KLU2 pivots in its numeric factorisation anyway: its ordering (the symbolic part) is kept.
+    list.sublist("Linear Solver Types")
+        .sublist("Amesos2")
+        .set("Refactorization Policy", "NoPivotOnRefactorization");
     return list;
   }
   list.set("Linear Solver Type", "Belos");
@@ -224,6 +228,10 @@ struct NonlinearSolver::Impl {
   Teuchos::ParameterList linearParameters;
   NewtonSettings settings;
   Teuchos::RCP<LatticeModelEvaluator> model;
+  /// One group for every solve: its Jacobian and the linear solver's set-up (KLU2's symbolic
+  /// factorisation) carry over between iterations, steps and problems, until the graph grows.
+  Teuchos::RCP<NOX::Thyra::Group> group;
+  const CrsGraph* groupGraph = nullptr;
 
   explicit Impl(LinkSystem& s) : system(s) {}
 };
@@ -313,7 +321,13 @@ SolveReport NonlinearSolver::solveOnce(NonlinearProblem& problem, Vector& x,
   const auto thyraX = Thyra::createVector(Teuchos::rcpFromRef(x));
   s.model->bind(&problem, &prescribed, thyraX);
   NOX::Thyra::Vector guess(thyraX);
-  auto group = Teuchos::rcp(new NOX::Thyra::Group(guess, s.model));
+  if (s.group == Teuchos::null || s.groupGraph != s.system.jacobianGraph()) {
+    s.group = Teuchos::rcp(new NOX::Thyra::Group(guess, s.model));
+    s.groupGraph = s.system.jacobianGraph();
+  } else {
+    s.group->setX(guess); // forgets the residual, Jacobian and Newton step of the last solve
+  }
+  const auto& group = s.group;
 
   Teuchos::RCP<NOX::StatusTest::Generic> tests;
   if (s.userStatusTests) {

@@ -91,6 +91,8 @@ public:
 
   /// A new matrix on the fixed Jacobian graph (owned rows, overlap columns).
   Teuchos::RCP<CrsMatrix> createMatrix() const;
+  /// The Jacobian graph now: a matrix made before on another graph must be made again.
+  const CrsGraph* jacobianGraph() const { return graph_.get(); }
 
   /// Marks dofs whose value is prescribed (`constrained` has one flag per global dof): the
   /// tangent gets zero rows and columns there and `diagonal` on the diagonal, which keeps it
