@@ -9,6 +9,10 @@
 //     Stratimikos list) and the rest ("overhead": NOX, Thyra wrapping, the residual norm).
 //     Second argument: 0 the default linear solver (KLU2 on one rank, GMRES + block Jacobi on
 //     several), 1 Belos CG preconditioned by MueLu.
+//   ImplicitStepParts (one rank): what one Newton iteration of an implicit step cannot do
+//     without, timed on its own: assembly of forces and tangent plus the mass term of a step of
+//     1e-6 s, KLU2's numeric factorisation (its symbolic one done once, before) and the solve.
+//     time_step_benchmark's EnergyDecaying gives the whole iteration on the same lattices.
 
 #include "fracsim/geometry/tessellation.hpp"
 #include "fracsim/parallel/link_system.hpp"
@@ -17,6 +21,7 @@
 #include "fracsim/solvers/static_problem.hpp"
 
 #include "mpi_benchmark_main.hpp"
+#include <Amesos2.hpp>
 #include <Stratimikos_DefaultLinearSolverBuilder.hpp>
 #include <Stratimikos_MueLuHelpers.hpp>
 #include <Teuchos_AbstractFactoryStd.hpp>
@@ -185,6 +190,55 @@ void NewtonIteration(benchmark::State& state) {
   state.counters["dofs"] = 3.0 * b.lattice.numNodes();
 }
 
+/// Assembly, numeric factorisation and solve of an implicit step's Jacobian, each on its own.
+void ImplicitStepParts(benchmark::State& state) {
+  Bench& b = bench(static_cast<int>(state.range(0)));
+  if (b.system->comm()->getSize() > 1) {
+    state.SkipWithError("KLU2 runs on one rank only (Trilinos 13.2)");
+    return;
+  }
+  Vector force(b.system->ownedMap()), x(b.system->ownedMap()), massTerm(b.system->ownedMap());
+  {
+    // M / (dt^2 (1/2 + alpha2)) of an energy-decaying step of 1e-6 s, alpha2 = 0.05.
+    const auto m = massTerm.getLocalViewHost(Tpetra::Access::OverwriteAll);
+    const auto& owned = b.system->ownedNodes();
+    const double factor = 1.0 / (1e-12 * 0.55);
+    for (std::size_t i = 0; i < owned.size(); ++i) {
+      m(3 * i, 0) = m(3 * i + 1, 0) = factor * b.lattice.mass[owned[i]];
+      m(3 * i + 2, 0) = factor * b.lattice.rotaryInertia[owned[i]];
+    }
+  }
+  auto tangent = b.system->createMatrix();
+  auto assemble = [&] {
+    b.system->internalForceAndTangent(*b.displacement, force, *tangent);
+    b.system->addToTangent(*tangent, massTerm, 0.0, nullptr);
+  };
+  assemble();
+  const auto rhs = Teuchos::rcpFromRef(force), solution = Teuchos::rcpFromRef(x);
+  auto solver = Amesos2::create<CrsMatrix, Tpetra::MultiVector<double, LocalOrdinal,
+                                                               GlobalOrdinal, Map::node_type>>(
+      "klu2", tangent, solution, rhs);
+  solver->symbolicFactorization();
+  double assembly = 0.0, numeric = 0.0, solve = 0.0;
+  for (auto _ : state) {
+    auto start = std::chrono::steady_clock::now();
+    assemble();
+    assembly += seconds(start);
+    start = std::chrono::steady_clock::now();
+    solver->numericFactorization();
+    numeric += seconds(start);
+    start = std::chrono::steady_clock::now();
+    solver->solve();
+    solve += seconds(start);
+  }
+  const double n = static_cast<double>(state.iterations());
+  state.counters["assembly_s"] = assembly / n;
+  state.counters["numeric_factorisation_s"] = numeric / n;
+  state.counters["solve_s"] = solve / n;
+  state.counters["parts_s"] = (assembly + numeric + solve) / n;
+  state.counters["links"] = b.lattice.numLinks();
+}
+
 // Fixed iteration counts: every rank must run the same number of collective calls.
 BENCHMARK(LinkForces)->Arg(10000)->Iterations(200)->Unit(benchmark::kMillisecond);
 BENCHMARK(LinkForces)->Arg(100000)->Iterations(20)->Unit(benchmark::kMillisecond);
@@ -194,6 +248,8 @@ BENCHMARK(NewtonIteration)->Args({10000, 0})->Iterations(5)->Unit(benchmark::kMi
 BENCHMARK(NewtonIteration)->Args({10000, 1})->Iterations(5)->Unit(benchmark::kMillisecond);
 BENCHMARK(NewtonIteration)->Args({100000, 0})->Iterations(2)->Unit(benchmark::kMillisecond);
 BENCHMARK(NewtonIteration)->Args({100000, 1})->Iterations(2)->Unit(benchmark::kMillisecond);
+BENCHMARK(ImplicitStepParts)->Arg(10000)->Iterations(5)->Unit(benchmark::kMillisecond);
+BENCHMARK(ImplicitStepParts)->Arg(34000)->Iterations(3)->Unit(benchmark::kMillisecond);
 
 } // namespace
 

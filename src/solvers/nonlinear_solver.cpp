@@ -191,10 +191,32 @@ private:
   SolveReport& report_;
 };
 
-/// Stratimikos' defaults on this stack: KLU2 on one rank; on several, where Amesos2 is wrong in
-/// Trilinos 13.2, GMRES preconditioned by block Jacobi with a KLU2 solve of each rank's block.
-Teuchos::ParameterList defaultLinearSolver(int ranks) {
+/// GMRES to the relative residual NOX asks for (1e-9), restarted after `blocks` vectors.
+void setGmres(Teuchos::ParameterList& list, int blocks) {
+  list.set("Linear Solver Type", "Belos");
+  auto& belos = list.sublist("Linear Solver Types").sublist("Belos");
+  belos.set("Solver Type", "Pseudo Block GMRES");
+  auto& gmres = belos.sublist("Solver Types").sublist("Pseudo Block GMRES");
+  gmres.set("Maximum Iterations", 1000);
+  gmres.set("Num Blocks", blocks);
+  gmres.set("Convergence Tolerance", 1e-9);
+}
+
+/// Stratimikos' defaults on this stack. Mass-dominated Jacobians (implicit steps) above
+/// kDirectSolverMaxDofs or on several ranks: GMRES preconditioned by point Jacobi, 4 to 7 times
+/// faster than KLU2 from 1e4 cells on (README). Otherwise KLU2 on one rank; on several, where
+/// Amesos2 is wrong in Trilinos 13.2, GMRES preconditioned by block Jacobi with a KLU2 solve of
+/// each rank's block.
+Teuchos::ParameterList defaultLinearSolver(int ranks, Jacobian jacobian, long long dofs) {
   Teuchos::ParameterList list("Linear Solver");
+  if (jacobian == Jacobian::MassDominated && (ranks > 1 || dofs > kDirectSolverMaxDofs)) {
+    setGmres(list, 200);
+    list.set("Preconditioner Type", "Ifpack2");
+    auto& ifpack2 = list.sublist("Preconditioner Types").sublist("Ifpack2");
+    ifpack2.set("Prec Type", "RELAXATION");
+    ifpack2.sublist("Ifpack2 Settings").set("relaxation: type", "Jacobi");
+    return list;
+  }
   if (ranks == 1) {
     list.set("Linear Solver Type", "Amesos2");
     list.set("Preconditioner Type", "None");
@@ -204,13 +226,7 @@ Teuchos::ParameterList defaultLinearSolver(int ranks) {
         .set("Refactorization Policy", "NoPivotOnRefactorization");
     return list;
   }
-  list.set("Linear Solver Type", "Belos");
-  auto& belos = list.sublist("Linear Solver Types").sublist("Belos");
-  belos.set("Solver Type", "Pseudo Block GMRES");
-  auto& gmres = belos.sublist("Solver Types").sublist("Pseudo Block GMRES");
-  gmres.set("Maximum Iterations", 1000);
-  gmres.set("Num Blocks", 200);
-  gmres.set("Convergence Tolerance", 1e-9);
+  setGmres(list, 200);
   list.set("Preconditioner Type", "Ifpack2");
   auto& ifpack2 = list.sublist("Preconditioner Types").sublist("Ifpack2");
   ifpack2.set("Prec Type", "AMESOS2");
@@ -238,12 +254,17 @@ struct NonlinearSolver::Impl {
 
 NonlinearSolver::NonlinearSolver(LinkSystem& system, const Teuchos::ParameterList& nonlinear,
                                  const Teuchos::ParameterList& linear,
-                                 const NewtonSettings& settings, const std::string& path)
+                                 const NewtonSettings& settings, const std::string& path,
+                                 Jacobian jacobian)
     : impl_(std::make_unique<Impl>(system)) {
   Impl& s = *impl_;
   s.settings = settings;
   const int ranks = system.comm()->getSize();
-  s.linearParameters = linear.numParams() > 0 ? linear : defaultLinearSolver(ranks);
+  s.linearParameters =
+      linear.numParams() > 0
+          ? linear
+          : defaultLinearSolver(ranks, jacobian,
+                                static_cast<long long>(system.ownedMap()->getGlobalNumElements()));
   s.linearParameters.setName("Linear Solver");
   if (ranks > 1 && s.linearParameters.get<std::string>("Linear Solver Type", "") == "Amesos2")
     throw InputError(path + "/Linear Solver/Linear Solver Type: Amesos2 gives wrong solutions on "
@@ -285,7 +306,9 @@ NonlinearSolver::NonlinearSolver(LinkSystem& system, const Teuchos::ParameterLis
                                  const std::vector<char>& constrained)
     : NonlinearSolver(system, timeIntegrator.sublist("Nonlinear Solver"),
                       timeIntegrator.sublist("Linear Solver"), readNewtonSettings(timeIntegrator),
-                      "fracsim/Time Integrator") {
+                      "fracsim/Time Integrator",
+                      timeIntegrator.get<std::string>("Type") == "Static" ? Jacobian::Stiffness
+                                                                          : Jacobian::MassDominated) {
   setConstrainedDofs(constrained);
 }
 

@@ -49,16 +49,29 @@ void declareNewtonParameters(Teuchos::ParameterList& list);
 /// The Newton settings of a validated Time Integrator list.
 NewtonSettings readNewtonSettings(const Teuchos::ParameterList& list);
 
+/// What the Jacobians of a solver's problems are like, which picks the default linear solver.
+enum class Jacobian {
+  Stiffness,     ///< K_T alone (static problems): ill-conditioned, a direct solver
+  MassDominated, ///< M / (c dt^2) + K_T (implicit steps): well-conditioned, a Krylov solver
+};
+
+/// Lattices of at most this many dofs take KLU2 on one rank for mass-dominated Jacobians too:
+/// below it the direct solve is as fast (energy-decaying steps of 1e-6 s on 2 mm cells, one
+/// rank: 4.2 vs 4.7 ms per Newton iteration at 900 dofs, 26 vs 11 ms at 3 000).
+inline constexpr int kDirectSolverMaxDofs = 1500;
+
 /// NOX + Stratimikos on a LinkSystem's owned dofs.
 class NonlinearSolver {
 public:
   /// `nonlinear` is NOX's list (a "Status Tests" sublist, if any, replaces fracsim's tests),
-  /// `linear` Stratimikos' (empty: Amesos2 KLU2 on one rank, Belos GMRES with Ifpack2 block
-  /// Jacobi on several). `path` names the Time Integrator list in messages; InputError on a
-  /// solver that cannot work here (Amesos2 on several ranks gives wrong answers in 13.2).
+  /// `linear` Stratimikos' (empty: the default for `jacobian`: a Stiffness one gets Amesos2 KLU2
+  /// on one rank and Belos GMRES with Ifpack2 block Jacobi on several; a MassDominated one KLU2
+  /// on one rank up to kDirectSolverMaxDofs, otherwise GMRES with point Jacobi). `path` names the
+  /// Time Integrator list in messages; InputError on a solver that cannot work here (Amesos2 on
+  /// several ranks gives wrong answers in 13.2).
   NonlinearSolver(LinkSystem& system, const Teuchos::ParameterList& nonlinear,
                   const Teuchos::ParameterList& linear, const NewtonSettings& settings,
-                  const std::string& path);
+                  const std::string& path, Jacobian jacobian = Jacobian::Stiffness);
   /// The solver of a scheme's steps, configured from its validated Time Integrator list (Newton
   /// settings, Nonlinear Solver, Linear Solver), with the constrained dofs already set.
   NonlinearSolver(LinkSystem& system, const Teuchos::ParameterList& timeIntegrator,
