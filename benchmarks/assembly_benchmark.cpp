@@ -215,9 +215,10 @@ void ImplicitStepParts(benchmark::State& state) {
   };
   assemble();
   const auto rhs = Teuchos::rcpFromRef(force), solution = Teuchos::rcpFromRef(x);
-  auto solver = Amesos2::create<CrsMatrix, Tpetra::MultiVector<double, LocalOrdinal,
-                                                               GlobalOrdinal, Map::node_type>>(
-      "klu2", tangent, solution, rhs);
+  auto solver =
+      Amesos2::create<CrsMatrix,
+                      Tpetra::MultiVector<double, LocalOrdinal, GlobalOrdinal, Map::node_type>>(
+          "klu2", tangent, solution, rhs);
   solver->symbolicFactorization();
   double assembly = 0.0, numeric = 0.0, solve = 0.0;
   for (auto _ : state) {

@@ -117,7 +117,8 @@ std::string deck(int cells, const std::string& scheme, double dt, int steps, boo
        << dt << R"xml("/>
     <Parameter name="Final Time" type="double" value=")xml"
        << dt * steps << R"xml("/>
-    )xml" << linearSolver(solver) << R"xml(
+    )xml"
+       << linearSolver(solver) << R"xml(
   </ParameterList>
   <ParameterList name="Output"><Parameter name="Directory" type="string" value="results"/>
     <Parameter name="Interval" type="int" value="1000000000"/></ParameterList>

@@ -3,7 +3,9 @@
 // (Mattiasson's problem) and the cantilever rolled into a circle by an end moment. Also:
 // quadratic convergence, and the same answer on 1 and 2 ranks.
 
+#include "fracsim/geometry/geometry_source.hpp"
 #include "fracsim/geometry/lattice_file.hpp"
+#include "fracsim/io/parameters.hpp"
 #include "fracsim/parallel/link_system.hpp"
 #include "fracsim/parallel/partition.hpp"
 #include "fracsim/solvers/nonlinear_solver.hpp"
@@ -226,4 +228,53 @@ TEST(Elastica, OneAndTwoRanksGiveTheSameDisplacements) {
     norm = std::max(norm, std::abs(alone.displacement[i]));
   }
   EXPECT_LT(difference, 1e-10 * norm) << "on " << world()->getSize() << " ranks";
+}
+
+TEST(CriticalStep, LinkByLinkGershgorinBoundIsTheAssembledStiffnessOne) {
+  // The explicit scheme's critical step comes from the Gershgorin bound of M^-1/2 K0 M^-1/2,
+  // computed link by link so that K0 is never assembled; the assembled K0 must give the same.
+  Teuchos::ParameterList geometry;
+  geometry.set("Type", "Voronoi");
+  auto& voronoi = geometry.sublist("Voronoi");
+  voronoi.set("Domain", Teuchos::Array<double>(std::vector<double>{0.0, 0.0, 0.06, 0.03}));
+  voronoi.set("Cell Size", 0.002);
+  fillDefaults(geometry, geometryValidParameters());
+  const Lattice lattice = buildLattice(geometry, "Geometry", 2400.0, ".");
+  const auto comm = Teuchos::rcp(new Teuchos::MpiComm<int>(MPI_COMM_WORLD));
+  LinkSystem system(lattice, Material{3.0e10, 1.25e10, 2400.0, 1.0},
+                    coordinateBisection(lattice, comm->getSize()), comm);
+  std::vector<char> constrained(3 * static_cast<std::size_t>(lattice.numNodes()), 0);
+  for (int n = 0; n < lattice.numNodes(); ++n)
+    if (lattice.nucleus[n].y < 0.003)
+      constrained[3 * n] = constrained[3 * n + 1] = 1; // psi stays free: mixed rows
+  system.setConstrainedDofs(constrained, system.typicalStiffness());
+  const double bound = system.initialStiffnessGershgorinBound();
+
+  auto k0 = system.createMatrix();
+  Vector zero(system.ownedMap()), force(system.ownedMap());
+  system.internalForceAndTangent(zero, force, *k0);
+  auto massOf = [&](GlobalOrdinal dof) {
+    const int node = static_cast<int>(dof / 3);
+    return dof % 3 == 2 ? lattice.rotaryInertia[node] : lattice.mass[node];
+  };
+  const auto K = k0->getLocalMatrixHost();
+  const auto& rows = *system.ownedMap();
+  const auto& columns = *k0->getColMap();
+  double assembled = 0.0;
+  for (LocalOrdinal row = 0; row < static_cast<LocalOrdinal>(K.numRows()); ++row) {
+    const GlobalOrdinal r = rows.getGlobalElement(row);
+    if (constrained[r])
+      continue;
+    double sum = 0.0;
+    for (auto e = K.graph.row_map(row); e < K.graph.row_map(row + 1); ++e) {
+      const GlobalOrdinal c = columns.getGlobalElement(K.graph.entries(e));
+      if (!constrained[c])
+        sum += std::abs(K.values(e)) / std::sqrt(massOf(r) * massOf(c));
+    }
+    assembled = std::max(assembled, sum);
+  }
+  double global = 0.0;
+  Teuchos::reduceAll(*comm, Teuchos::REDUCE_MAX, 1, &assembled, &global);
+  EXPECT_GT(bound, 0.0);
+  EXPECT_NEAR(bound, global, 1e-12 * global);
 }

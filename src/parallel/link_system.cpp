@@ -110,8 +110,6 @@ LinkSystem::LinkSystem(const Lattice& lattice, const Material& material,
     stiffness += E * lattice.linkArea[k] / lattice.linkLength[k];
   typicalStiffness_ =
       lattice.numLinks() > 0 ? stiffness / lattice.numLinks() : E * lattice.thickness;
-
-  buildGraph();
 }
 
 LinkSystem::~LinkSystem() = default;
@@ -155,7 +153,7 @@ void LinkSystem::addContact(const Vector& d, Vector& force, CrsMatrix* tangent) 
     contact_->addTangent(*tangent);
 }
 
-void LinkSystem::buildGraph() {
+void LinkSystem::buildGraph() const {
   // Each owned dof row couples to the dofs of its node, of its linked nodes and of the nodes it
   // touched by contact.
   std::vector<std::vector<int>> neighbours(static_cast<std::size_t>(numOwnedNodes_));
@@ -230,7 +228,7 @@ bool LinkSystem::addContactCouplings() {
   dofConstrained_ = Kokkos::View<int*, DeviceType>("dof constrained", 3 * localNodes_.size());
   if (!constrainedFlags_.empty())
     setConstrainedDofs(constrainedFlags_, constrainedDiagonal_);
-  buildGraph();
+  graph_ = Teuchos::null; // built again, with the new couplings, when next needed
   tangentOffsetsValid_ = false;
   return true;
 }
@@ -259,7 +257,81 @@ std::vector<double> LinkSystem::gatherGlobal(const Vector& owned) const {
   return global;
 }
 
+const CrsGraph* LinkSystem::jacobianGraph() const {
+  if (graph_ == Teuchos::null)
+    buildGraph();
+  return graph_.get();
+}
+
+double LinkSystem::initialStiffnessGershgorinBound() const {
+  // Per local node: the sum of its links' diagonal 3x3 blocks, and per dof the sum of
+  // |K_rc| / sqrt(m_r m_c) over the free dofs of the nodes linked to it (one link per pair, so
+  // each off-diagonal entry of K0 is one link's).
+  const std::size_t numLocal = localNodes_.size();
+  Kokkos::View<double* [9], DeviceType> diagonalBlocks("diagonal blocks", numLocal);
+  Kokkos::View<double*, DeviceType> coupling("coupling row sums", 3 * numLocal);
+  Kokkos::View<double*, DeviceType> mass("lumped mass", 3 * numLocal);
+  {
+    auto massHost = Kokkos::create_mirror_view(mass);
+    for (std::size_t i = 0; i < numLocal; ++i) {
+      massHost(3 * i) = massHost(3 * i + 1) = lattice_.mass[localNodes_[i]];
+      massHost(3 * i + 2) = lattice_.rotaryInertia[localNodes_[i]];
+    }
+    Kokkos::deep_copy(mass, massHost);
+  }
+  const auto nodes = linkNodes_;
+  const auto sections = linkSection_;
+  const auto constrained = dofConstrained_;
+  const int numOwned = numOwnedNodes_;
+  Kokkos::parallel_for(
+      "initial stiffness row sums", Kokkos::RangePolicy<ExecutionSpace>(0, nodes.extent(0)),
+      KOKKOS_LAMBDA(const int k) {
+        const double undeformed[6] = {0.0, 0.0, 0.0, 0.0, 0.0, 0.0};
+        double force[6], stiffness[36];
+        const LinkSection section{sections(k, 0), sections(k, 1), sections(k, 2),
+                                  sections(k, 3), sections(k, 4), sections(k, 5)};
+        linkForceAndTangent(section, undeformed, force, stiffness);
+        for (int a = 0; a < 2; ++a) {
+          const int node = nodes(k, a), other = nodes(k, 1 - a);
+          if (node >= numOwned)
+            continue;
+          for (int r = 0; r < 3; ++r) {
+            for (int c = 0; c < 3; ++c)
+              Kokkos::atomic_add(&diagonalBlocks(node, 3 * r + c),
+                                 stiffness[6 * (3 * a + r) + 3 * a + c]);
+            double sum = 0.0;
+            for (int c = 0; c < 3; ++c)
+              if (!constrained(3 * other + c))
+                sum += Kokkos::Experimental::fabs(stiffness[6 * (3 * a + r) + 3 * (1 - a) + c]) /
+                       Kokkos::Experimental::sqrt(mass(3 * node + r) * mass(3 * other + c));
+            Kokkos::atomic_add(&coupling(3 * node + r), sum);
+          }
+        }
+      });
+  double bound = 0.0;
+  Kokkos::parallel_reduce(
+      "initial stiffness Gershgorin bound", Kokkos::RangePolicy<ExecutionSpace>(0, 3 * numOwned),
+      KOKKOS_LAMBDA(const int row, double& largest) {
+        if (constrained(row))
+          return;
+        const int node = row / 3, r = row % 3;
+        double sum = coupling(row);
+        for (int c = 0; c < 3; ++c)
+          if (!constrained(3 * node + c))
+            sum += Kokkos::Experimental::fabs(diagonalBlocks(node, 3 * r + c)) /
+                   Kokkos::Experimental::sqrt(mass(row) * mass(3 * node + c));
+        if (sum > largest)
+          largest = sum;
+      },
+      Kokkos::Max<double>(bound));
+  double global = 0.0;
+  Teuchos::reduceAll(*comm_, Teuchos::REDUCE_MAX, 1, &bound, &global);
+  return global;
+}
+
 Teuchos::RCP<CrsMatrix> LinkSystem::createMatrix() const {
+  if (graph_ == Teuchos::null)
+    buildGraph();
   auto matrix = Teuchos::rcp(new CrsMatrix(graph_));
   matrix->fillComplete();
   return matrix;

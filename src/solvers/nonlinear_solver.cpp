@@ -307,8 +307,9 @@ NonlinearSolver::NonlinearSolver(LinkSystem& system, const Teuchos::ParameterLis
     : NonlinearSolver(system, timeIntegrator.sublist("Nonlinear Solver"),
                       timeIntegrator.sublist("Linear Solver"), readNewtonSettings(timeIntegrator),
                       "fracsim/Time Integrator",
-                      timeIntegrator.get<std::string>("Type") == "Static" ? Jacobian::Stiffness
-                                                                          : Jacobian::MassDominated) {
+                      timeIntegrator.get<std::string>("Type") == "Static"
+                          ? Jacobian::Stiffness
+                          : Jacobian::MassDominated) {
   setConstrainedDofs(constrained);
 }
 

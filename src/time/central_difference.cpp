@@ -56,10 +56,6 @@ public:
               << critical << " s or set Central Difference/Time Step Fraction";
       throw InputError(message.str());
     }
-    // Without stiffness damping the explicit loop never uses K0 again: its values are a third
-    // of an explicit run's memory.
-    if (s.rayleighStiffness == 0.0)
-      s.initialStiffness = Teuchos::null;
     const int steps = DynamicState::stepsFor(model.time.finalTime, dt);
     dt = model.time.finalTime / steps;
     if (root)

@@ -45,9 +45,12 @@ DynamicState::DynamicState(IntegratorContext& c)
   inverseMass.reciprocal(mass);
   rayleighMass = model.time.rayleighMass;
   rayleighStiffness = model.time.rayleighStiffness;
-  initialStiffness = c.system.createMatrix();
-  Vector zero(c.system.ownedMap()), force(c.system.ownedMap());
-  c.system.internalForceAndTangent(zero, force, *initialStiffness);
+  // K0 is needed by stiffness damping only (the critical step comes from the links).
+  if (rayleighStiffness != 0.0) {
+    initialStiffness = c.system.createMatrix();
+    Vector zero(c.system.ownedMap()), force(c.system.ownedMap());
+    c.system.internalForceAndTangent(zero, force, *initialStiffness);
+  }
   energy.kinetic = kineticEnergy(v);
 }
 
@@ -295,32 +298,8 @@ void DynamicState::writeNow(double t, const Vector& internalForce, bool fields,
 }
 
 double DynamicState::criticalTimeStep() const {
-  // Row sums of |K0_ij| / sqrt(m_i m_j) over the free dofs; the columns need the ghost masses.
-  const auto& system = context.system;
-  Vector overlapMass(system.overlapMap());
-  Import importer(system.ownedMap(), system.overlapMap());
-  overlapMass.doImport(mass, importer, Tpetra::INSERT);
-  const auto K = initialStiffness->getLocalMatrixHost();
-  const auto m = overlapMass.getLocalViewHost(Tpetra::Access::ReadOnly);
-  std::vector<char> free(m.extent(0), 1);
-  const auto& localNodes = system.overlapMap()->getNodeElementList();
-  for (std::size_t i = 0; i < free.size(); ++i)
-    free[i] = constrained[localNodes[i]] ? 0 : 1;
-  double bound = 0.0;
-  for (LocalOrdinal row = 0; row < static_cast<LocalOrdinal>(K.numRows()); ++row) {
-    if (!free[row])
-      continue;
-    double sum = 0.0;
-    for (auto e = K.graph.row_map(row); e < K.graph.row_map(row + 1); ++e) {
-      const auto column = K.graph.entries(e);
-      if (free[column])
-        sum += std::abs(K.values(e)) / std::sqrt(m(row, 0) * m(column, 0));
-    }
-    bound = std::max(bound, sum);
-  }
-  double global = 0.0;
-  Teuchos::reduceAll(*system.comm(), Teuchos::REDUCE_MAX, 1, &bound, &global);
-  return global > 0.0 ? 2.0 / std::sqrt(global) : 1.0e300;
+  const double bound = context.system.initialStiffnessGershgorinBound();
+  return bound > 0.0 ? 2.0 / std::sqrt(bound) : 1.0e300;
 }
 
 int DynamicState::stepsFor(double finalTime, double dt) {

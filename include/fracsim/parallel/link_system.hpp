@@ -89,10 +89,16 @@ public:
   /// The whole of an owned vector, 3 values per global node, on every rank (collective).
   std::vector<double> gatherGlobal(const Vector& owned) const;
 
-  /// A new matrix on the fixed Jacobian graph (owned rows, overlap columns).
+  /// A new matrix on the fixed Jacobian graph (owned rows, overlap columns); the graph is built
+  /// on the first call (explicit runs never need it).
   Teuchos::RCP<CrsMatrix> createMatrix() const;
   /// The Jacobian graph now: a matrix made before on another graph must be made again.
-  const CrsGraph* jacobianGraph() const { return graph_.get(); }
+  const CrsGraph* jacobianGraph() const;
+  /// The Gershgorin bound of omega_max^2, the largest row sum of |K0_ij| / sqrt(m_i m_j) over
+  /// the free dofs (constrained ones as setConstrainedDofs marked them), with K0 the tangent of
+  /// the undeformed lattice and the lumped masses (m, m, J), computed link by link without
+  /// assembling K0 (collective) [1/s^2].
+  double initialStiffnessGershgorinBound() const;
 
   /// Marks dofs whose value is prescribed (`constrained` has one flag per global dof): the
   /// tangent gets zero rows and columns there and `diagonal` on the diagonal, which keeps it
@@ -158,7 +164,7 @@ private:
   void gather(const Vector& d) const;
 
   /// (Re)builds the Jacobian graph from the local links and the contact couplings.
-  void buildGraph();
+  void buildGraph() const;
   /// The link forces and the fracture criterion of internalForceCheckingFracture(), without
   /// contact.
   double linkForceCheckingFracture(const Vector& d, Vector& force, int& failures) const;
@@ -179,7 +185,7 @@ private:
   Teuchos::RCP<const Comm> comm_;
   Teuchos::RCP<const Map> ownedMap_, overlapMap_;
   Teuchos::RCP<const Import> importer_;
-  Teuchos::RCP<const CrsGraph> graph_;
+  mutable Teuchos::RCP<const CrsGraph> graph_; ///< built on first use (buildGraph)
   Teuchos::RCP<Vector> overlapDisplacement_, overlapPrevious_;
   Teuchos::RCP<Vector> scratchForce_; ///< findFailures' unused forces
   std::vector<int> ownedNodes_, localNodes_, localLinks_, ownedLinks_;

@@ -27,7 +27,8 @@ public:
   Vector inverseMass;                       ///< its reciprocal
   std::vector<char> constrained;            ///< per global dof
   std::vector<int> constrainedRows;         ///< local rows of the owned constrained dofs
-  Teuchos::RCP<CrsMatrix> initialStiffness; ///< K0 (constrained rows and columns removed)
+  Teuchos::RCP<CrsMatrix> initialStiffness; ///< K0 (constrained rows and columns removed), for
+                                            ///< stiffness damping only (null without it)
   double rayleighMass = 0.0, rayleighStiffness = 0.0;
   EnergyTerms energy;         ///< accumulated terms; fracture and contact live
                               ///< in their owners (currentEnergy() has them all)
