@@ -17,13 +17,56 @@
 #include "fracsim/time/dynamic_state.hpp"
 #include "fracsim/time/fracture_state.hpp"
 
+#include <array>
 #include <cmath>
 #include <ostream>
 #include <sstream>
+#include <utility>
 
 namespace fracsim {
 
 namespace {
+
+/// The leapfrog's velocity update of every owned row in one pass, with the energy terms of the
+/// step summed on the way (a fifth of an explicit run went to separate vector updates):
+///   a = M^-1 (F_ext(t_{n+1}) - F_int - C v_{n+1/2}),  v_{n+3/2} = v_{n+1/2} + dt a,
+/// and the sums 1/2 v_{n+1/2}' M v_{n+3/2}, mean F_ext . dd and C v . dd with dd = dt v_{n+1/2}.
+struct LeapfrogUpdate {
+  using View = Kokkos::View<double**, Kokkos::LayoutLeft, DeviceType>;
+  using ConstView = Kokkos::View<const double**, Kokkos::LayoutLeft, DeviceType>;
+  using value_type = double[];
+  using size_type = int;
+  static constexpr int kKinetic = 0, kExternalWork = 1, kDampingWork = 2;
+  const unsigned value_count = 3;
+
+  ConstView external, nextExternal, internal, damping, mass, inverseMass;
+  View previous;     ///< v_{n+1/2} in; it stays, for outputs and a second pass
+  View velocity;     ///< v_{n+3/2} out
+  View acceleration; ///< a out
+  double dt;
+  bool damped;
+
+  KOKKOS_INLINE_FUNCTION void operator()(const int row, double sums[]) const {
+    const double p = previous(row, 0);
+    const double c = damped ? damping(row, 0) : 0.0;
+    const double a = inverseMass(row, 0) * ((nextExternal(row, 0) - internal(row, 0)) - c);
+    const double v = p + dt * a;
+    acceleration(row, 0) = a;
+    velocity(row, 0) = v;
+    const double increment = dt * p;
+    sums[kKinetic] += mass(row, 0) * p * v;
+    sums[kExternalWork] += (0.5 * external(row, 0) + 0.5 * nextExternal(row, 0)) * increment;
+    sums[kDampingWork] += c * increment;
+  }
+  KOKKOS_INLINE_FUNCTION void init(double sums[]) const {
+    for (unsigned i = 0; i < value_count; ++i)
+      sums[i] = 0.0;
+  }
+  KOKKOS_INLINE_FUNCTION void join(volatile double sums[], const volatile double more[]) const {
+    for (unsigned i = 0; i < value_count; ++i)
+      sums[i] += more[i];
+  }
+};
 
 /// The explicit central-difference scheme.
 class CentralDifference : public Integrator {
@@ -68,15 +111,19 @@ public:
   static void run(DynamicState& s, double dt, int steps) {
     IntegratorContext& c = s.context;
     const auto& map = c.system.ownedMap();
-    // Every vector of the loop is allocated here, once.
-    Vector internal(map), external(map), damping(map), prescribed(map), halfVelocity(map),
-        nextExternal(map), previousHalf(map), reaction(map), nextReaction(map), increment(map),
-        accelerationNext(map), meanExternal(map), meanReaction(map), prescribedAhead(map),
-        momentum(map);
+    // Every vector of the loop is allocated here, once. The two half-step velocities swap roles
+    // every step: *halfVelocity is v_{n+1/2} between steps, *previousHalf the one before.
+    Vector internal(map), damping(map), reaction(map), accelerationNext(map), externalA(map),
+        externalB(map), halfA(map), halfB(map);
+    Vector* external = &externalA; // F_ext(t_n); *nextExternal is F_ext(t_{n+1})
+    Vector* nextExternal = &externalB;
+    Vector* halfVelocity = &halfA;
+    Vector* previousHalf = &halfB;
+    std::vector<double> prescribedNext, prescribedAhead, nextReaction(s.constrainedRows.size());
 
     s.energy.stored = c.system.internalForce(s.d, internal);
     c.system.commitContact();
-    s.externalForce(0.0, external);
+    s.externalForce(0.0, *external);
     s.dampingForce(s.v, damping);
     // a_0 = M^-1 (F_ext - F_int - C v) at the free dofs.
     auto acceleration = [&](const Vector& ext, const Vector& in, const Vector& damp, Vector& out) {
@@ -84,15 +131,15 @@ public:
       out.update(-1.0, damp, 1.0);
       out.elementWiseMultiply(1.0, s.inverseMass, out, 0.0);
     };
-    acceleration(external, internal, damping, s.a);
-    halfVelocity.update(1.0, s.v, 0.5 * dt, s.a, 0.0);
+    acceleration(*external, internal, damping, s.a);
+    halfVelocity->update(1.0, s.v, 0.5 * dt, s.a, 0.0);
     // A restart takes the state after its step instead (the histories up to it are copied).
     int first = 0;
     if (c.restart) {
       const Checkpoint& k = *c.restart;
       first = s.restoreShared(k, dt, steps);
-      c.system.scatterOwned(requiredState(k, k.halfVelocity, "half_velocity"), halfVelocity);
-      c.system.scatterOwned(requiredState(k, k.external, "external_force"), external);
+      c.system.scatterOwned(requiredState(k, k.halfVelocity, "half_velocity"), *halfVelocity);
+      c.system.scatterOwned(requiredState(k, k.external, "external_force"), *external);
       c.system.scatterOwned(requiredState(k, k.reaction, "reaction"), reaction);
     } else {
       s.initialEnergy = s.currentEnergy().held();
@@ -100,25 +147,51 @@ public:
     }
     // The leapfrog's own state beside the shared one.
     auto addState = [&](Checkpoint& k) {
-      k.halfVelocity = c.system.gatherGlobal(halfVelocity);
-      k.external = c.system.gatherGlobal(external);
+      k.halfVelocity = c.system.gatherGlobal(*halfVelocity);
+      k.external = c.system.gatherGlobal(*external);
       k.reaction = c.system.gatherGlobal(reaction);
+    };
+
+    // v_{n+3/2} from v_{n+1/2} (in *previousHalf) and the forces at t_{n+1}, all rows at once;
+    // returns the step's kinetic energy, external work and damping work (collective).
+    const bool damped = s.damped();
+    auto updateVelocity = [&]() {
+      LeapfrogUpdate update;
+      update.external = external->getLocalViewDevice(Tpetra::Access::ReadOnly);
+      update.nextExternal = nextExternal->getLocalViewDevice(Tpetra::Access::ReadOnly);
+      update.internal = internal.getLocalViewDevice(Tpetra::Access::ReadOnly);
+      update.damping = damping.getLocalViewDevice(Tpetra::Access::ReadOnly);
+      update.mass = s.mass.getLocalViewDevice(Tpetra::Access::ReadOnly);
+      update.inverseMass = s.inverseMass.getLocalViewDevice(Tpetra::Access::ReadOnly);
+      update.previous = previousHalf->getLocalViewDevice(Tpetra::Access::ReadWrite);
+      update.velocity = halfVelocity->getLocalViewDevice(Tpetra::Access::OverwriteAll);
+      update.acceleration = accelerationNext.getLocalViewDevice(Tpetra::Access::OverwriteAll);
+      update.dt = dt;
+      update.damped = damped;
+      std::array<double, 3> local{}, global{};
+      Kokkos::parallel_reduce(
+          "leapfrog update",
+          Kokkos::RangePolicy<ExecutionSpace>(0, static_cast<int>(update.previous.extent(0))),
+          update, local.data());
+      MPI_Allreduce(local.data(), global.data(), 3, MPI_DOUBLE, MPI_SUM, c.system.mpiComm());
+      return global;
     };
 
     c.progress.start(steps, steps * dt);
     for (int n = first; n < steps; ++n) {
       const double next = (n + 1) * dt;
       // Displacement update; prescribed dofs take their values, their velocity the quotient.
-      s.prescribedValues(next, prescribed);
+      std::swap(halfVelocity, previousHalf);
+      s.prescribedRowValues(next, prescribedNext);
       {
         const auto dv = s.d.getLocalViewHost(Tpetra::Access::ReadWrite);
-        const auto hv = halfVelocity.getLocalViewHost(Tpetra::Access::ReadWrite);
-        const auto pv = prescribed.getLocalViewHost(Tpetra::Access::ReadOnly);
-        for (int row : s.constrainedRows)
-          hv(row, 0) = (pv(row, 0) - dv(row, 0)) / dt;
+        const auto hv = previousHalf->getLocalViewHost(Tpetra::Access::ReadWrite);
+        for (std::size_t i = 0; i < s.constrainedRows.size(); ++i) {
+          const int row = s.constrainedRows[i];
+          hv(row, 0) = (prescribedNext[i] - dv(row, 0)) / dt;
+        }
       }
-      increment.update(dt, halfVelocity, 0.0);
-      s.d.update(1.0, increment, 1.0);
+      s.d.update(dt, *previousHalf, 1.0);
 
       // Forces at t_{n+1} (and the fracture criterion in the same pass), then the next half-step
       // velocity.
@@ -126,62 +199,58 @@ public:
       s.energy.stored = c.fracture.enabled()
                             ? c.system.internalForceCheckingFracture(s.d, internal, failing)
                             : c.system.internalForce(s.d, internal);
-      s.externalForce(next, nextExternal);
-      s.dampingForce(halfVelocity, damping);
-      previousHalf.update(1.0, halfVelocity, 0.0);
-      acceleration(nextExternal, internal, damping, accelerationNext);
+      s.externalForce(next, *nextExternal);
+      if (damped)
+        s.dampingForce(*previousHalf, damping);
+      auto sums = updateVelocity();
       // Links that violate the criterion break at the end of the step (all of them). What they
       // take with them is the drop of the leapfrog's energy 1/2 v_{n+1/2}' M v_{n+3/2} + W + W_c
       // that removing them causes, which books the break exactly in the scheme's own energy:
       // cells a compressed link pressed into each other now store contact energy W_c instead.
       if (failing > 0 && c.fracture.breakFound(next, 0, false) > 0) {
-        auto leapfrogEnergy = [&]() {
-          halfVelocity.update(1.0, previousHalf, dt, accelerationNext, 0.0);
-          momentum.elementWiseMultiply(1.0, s.mass, previousHalf, 0.0);
-          return 0.5 * momentum.dot(halfVelocity) + s.energy.stored + c.system.contactPotential();
-        };
-        const double before = leapfrogEnergy();
+        const double before =
+            0.5 * sums[LeapfrogUpdate::kKinetic] + s.energy.stored + c.system.contactPotential();
         s.energy.stored = c.system.internalForce(s.d, internal);
-        acceleration(nextExternal, internal, damping, accelerationNext);
-        c.fracture.addEnergy(before - leapfrogEnergy());
+        sums = updateVelocity();
+        c.fracture.addEnergy(before - (0.5 * sums[LeapfrogUpdate::kKinetic] + s.energy.stored +
+                                       c.system.contactPotential()));
       }
-      halfVelocity.update(1.0, previousHalf, dt, accelerationNext, 0.0);
       c.system.commitContact();
 
       // Energy terms over [t_n, t_{n+1}]: trapezoidal power of loads, damping at mid-step.
-      meanExternal.update(0.5, external, 0.5, nextExternal, 0.0);
-      s.energy.externalWork += meanExternal.dot(increment);
-      s.energy.damping += damping.dot(increment);
+      s.energy.externalWork += sums[LeapfrogUpdate::kExternalWork];
+      s.energy.damping += sums[LeapfrogUpdate::kDampingWork];
       // Work of the supports on prescribed dofs: the reaction M a + F_int - F_ext there, with
       // the acceleration of the prescribed motion, (p(t_{n+2}) - 2 p(t_{n+1}) + p(t_n)) / dt^2.
+      double supportWork = 0.0;
       if (!s.constrainedRows.empty()) {
-        s.prescribedValues(next + dt, prescribedAhead);
-        nextReaction.putScalar(0.0);
-        const auto r = nextReaction.getLocalViewHost(Tpetra::Access::ReadWrite);
+        s.prescribedRowValues(next + dt, prescribedAhead);
+        const auto r = reaction.getLocalViewHost(Tpetra::Access::ReadWrite);
         const auto m = s.mass.getLocalViewHost(Tpetra::Access::ReadOnly);
-        const auto ahead = prescribedAhead.getLocalViewHost(Tpetra::Access::ReadOnly);
         const auto dv = s.d.getLocalViewHost(Tpetra::Access::ReadOnly);
-        const auto vp = previousHalf.getLocalViewHost(Tpetra::Access::ReadOnly);
+        const auto vp = previousHalf->getLocalViewHost(Tpetra::Access::ReadOnly);
         const auto fi = internal.getLocalViewHost(Tpetra::Access::ReadOnly);
-        const auto fe = nextExternal.getLocalViewHost(Tpetra::Access::ReadOnly);
-        for (int row : s.constrainedRows) {
-          const double velocityAhead = (ahead(row, 0) - dv(row, 0)) / dt;
-          r(row, 0) = m(row, 0) * (velocityAhead - vp(row, 0)) / dt + fi(row, 0) - fe(row, 0);
+        const auto fe = nextExternal->getLocalViewHost(Tpetra::Access::ReadOnly);
+        for (std::size_t i = 0; i < s.constrainedRows.size(); ++i) {
+          const int row = s.constrainedRows[i];
+          const double velocityAhead = (prescribedAhead[i] - dv(row, 0)) / dt;
+          nextReaction[i] = m(row, 0) * (velocityAhead - vp(row, 0)) / dt + fi(row, 0) - fe(row, 0);
+          supportWork += (0.5 * r(row, 0) + 0.5 * nextReaction[i]) * (dt * vp(row, 0));
+          r(row, 0) = nextReaction[i];
         }
       }
-      meanReaction.update(0.5, reaction, 0.5, nextReaction, 0.0);
-      s.energy.externalWork += meanReaction.dot(increment);
-      reaction.update(1.0, nextReaction, 0.0);
-      external.update(1.0, nextExternal, 0.0);
+      double totalSupportWork = 0.0;
+      MPI_Allreduce(&supportWork, &totalSupportWork, 1, MPI_DOUBLE, MPI_SUM, c.system.mpiComm());
+      s.energy.externalWork += totalSupportWork;
+      std::swap(external, nextExternal);
 
       // The leapfrog's own kinetic energy, 1/2 v_{n-1/2}' M v_{n+1/2}: with it the energy of a
       // linear lattice is conserved exactly (the mean velocity's is off by (omega dt / 2)^2).
-      // Every step needs it: an instability shows first as energy from nowhere.
-      momentum.elementWiseMultiply(1.0, s.mass, previousHalf, 0.0);
-      s.energy.kinetic = 0.5 * momentum.dot(halfVelocity);
+      // Every step has it: an instability shows first as energy from nowhere.
+      s.energy.kinetic = 0.5 * sums[LeapfrogUpdate::kKinetic];
       if (s.isFieldStep(n + 1, steps)) {
         // Velocity at t_{n+1} as the mean of the half steps around it.
-        s.v.update(0.5, previousHalf, 0.5, halfVelocity, 0.0);
+        s.v.update(0.5, *previousHalf, 0.5, *halfVelocity, 0.0);
         s.a.update(1.0, accelerationNext, 0.0);
       }
       s.write(n + 1, steps, next, internal);

@@ -43,6 +43,28 @@ DynamicState::DynamicState(IntegratorContext& c)
             velocity(3 * i + k, 0) = initial.velocity[k];
   }
   inverseMass.reciprocal(mass);
+  // The loads and prescribed motions of the owned rows, so that a step costs what they touch,
+  // not a vector of every dof of the lattice.
+  std::vector<int> ownedRow(static_cast<std::size_t>(model.lattice.numNodes()), -1);
+  for (std::size_t i = 0; i < owned.size(); ++i)
+    ownedRow[owned[i]] = static_cast<int>(i);
+  const auto& loads = model.conditions.loads;
+  for (std::size_t k = 0; k < loads.size(); ++k)
+    for (int node : loads[k].nodes)
+      if (ownedRow[node] >= 0)
+        for (int dof = 0; dof < 3; ++dof)
+          loadTerms_.push_back(
+              {3 * ownedRow[node] + dof, static_cast<int>(k), loads[k].totalForce[dof]});
+  std::vector<PrescribedTerm> rowTerm(3 * owned.size(), PrescribedTerm{-1, 0.0});
+  const auto& dirichlet = model.conditions.dirichlet;
+  for (std::size_t k = 0; k < dirichlet.size(); ++k)
+    for (int node : dirichlet[k].nodes)
+      if (ownedRow[node] >= 0)
+        for (int dof = 0; dof < 3; ++dof)
+          if (dirichlet[k].dofs[dof])
+            rowTerm[3 * ownedRow[node] + dof] = {static_cast<int>(k), dirichlet[k].displacement};
+  for (int row : constrainedRows)
+    prescribedTerms_.push_back(rowTerm[row]);
   rayleighMass = model.time.rayleighMass;
   rayleighStiffness = model.time.rayleighStiffness;
   // K0 is needed by stiffness damping only (the critical step comes from the links).
@@ -55,14 +77,33 @@ DynamicState::DynamicState(IntegratorContext& c)
 }
 
 void DynamicState::externalForce(double t, Vector& force) const {
-  const Model& model = context.model;
-  context.system.scatterOwned(externalForces(model.conditions, model.lattice.numNodes(), t), force);
+  const auto& loads = context.model.conditions.loads;
+  std::vector<double> scale(loads.size());
+  for (std::size_t k = 0; k < loads.size(); ++k) // each node's share, as the load defines it
+    scale[k] = loads[k].function(t) / static_cast<double>(loads[k].nodes.size());
+  force.putScalar(0.0);
+  const auto view = force.getLocalViewHost(Tpetra::Access::ReadWrite);
+  for (const LoadTerm& term : loadTerms_)
+    view(term.row, 0) += scale[term.load] * term.factor;
+}
+
+void DynamicState::prescribedRowValues(double t, std::vector<double>& values) const {
+  const auto& conditions = context.model.conditions.dirichlet;
+  std::vector<double> scale(conditions.size());
+  for (std::size_t k = 0; k < conditions.size(); ++k)
+    scale[k] = conditions[k].function(t);
+  values.resize(prescribedTerms_.size());
+  for (std::size_t i = 0; i < prescribedTerms_.size(); ++i)
+    values[i] = prescribedTerms_[i].amplitude * scale[prescribedTerms_[i].condition];
 }
 
 void DynamicState::prescribedValues(double t, Vector& values) const {
-  const Model& model = context.model;
-  context.system.scatterOwned(
-      fracsim::prescribedValues(model.conditions, model.lattice.numNodes(), t), values);
+  std::vector<double> rowValues;
+  prescribedRowValues(t, rowValues);
+  values.putScalar(0.0);
+  const auto view = values.getLocalViewHost(Tpetra::Access::ReadWrite);
+  for (std::size_t i = 0; i < constrainedRows.size(); ++i)
+    view(constrainedRows[i], 0) = rowValues[i];
 }
 
 void DynamicState::predict(double dt, const Vector& prescribed, Vector& x) const {

@@ -38,10 +38,28 @@ public:
   double startUpError = 0.0;
   int cutSteps = 0; ///< steps advanceCutting() took in sub-steps so far
 
+private:
+  /// One owned row of a load: force(row) += f(t) / (its node count) * factor (the load's
+  /// total force component), loads in deck order.
+  struct LoadTerm {
+    int row, load;
+    double factor;
+  };
+  /// One constrained row's condition (the last in deck order that sets it) and its amplitude.
+  struct PrescribedTerm {
+    int condition;
+    double amplitude;
+  };
+  std::vector<LoadTerm> loadTerms_;
+  std::vector<PrescribedTerm> prescribedTerms_; ///< per constrainedRows entry
+
+public:
   /// External forces at time t into `force`.
   void externalForce(double t, Vector& force) const;
   /// Prescribed values at time t into `values` (0 at free dofs).
   void prescribedValues(double t, Vector& values) const;
+  /// The prescribed values at time t of the constrained rows, in constrainedRows order.
+  void prescribedRowValues(double t, std::vector<double>& values) const;
   /// The Newton guess of an implicit step: constant velocity, d + dt v, with the constrained
   /// dofs at their prescribed values.
   void predict(double dt, const Vector& prescribed, Vector& x) const;
