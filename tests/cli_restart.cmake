@@ -31,14 +31,18 @@ function(run)
   set(out "${out}" PARENT_SCOPE)
   set(err "${err}" PARENT_SCOPE)
 endfunction()
-function(expect_same_histories what)
-  foreach(file energy.csv tracked.csv links.csv)
+# Fails naming `what` unless each of the files is byte for byte the uninterrupted run's.
+function(expect_same_files what)
+  foreach(file ${ARGN})
     execute_process(COMMAND ${CMAKE_COMMAND} -E compare_files "${WORK}/full/${file}"
                             "${WORK}/${results}/${file}" RESULT_VARIABLE different)
     if(different)
       message(FATAL_ERROR "${what}: ${file} differs from the uninterrupted run's")
     endif()
   endforeach()
+endfunction()
+function(expect_same_histories what)
+  expect_same_files("${what}" energy.csv tracked.csv links.csv)
   # fields.xdmf is one time series, the same steps as the uninterrupted run's, and every file it
   # points into is there.
   file(STRINGS "${WORK}/full/fields.xdmf" full_times REGEX "<Time Value")
@@ -80,13 +84,7 @@ if(MPIEXEC)
   if(NOT status EQUAL 0)
     message(FATAL_ERROR "the restart on 2 ranks failed: ${out}${err}")
   endif()
-  foreach(file tracked.csv links.csv)
-    execute_process(COMMAND ${CMAKE_COMMAND} -E compare_files "${WORK}/full/${file}"
-                            "${WORK}/${results}/${file}" RESULT_VARIABLE different)
-    if(different)
-      message(FATAL_ERROR "restarted on 2 ranks: ${file} differs from the 1-rank run's")
-    endif()
-  endforeach()
+  expect_same_files("restarted on 2 ranks" tracked.csv links.csv)
 endif()
 
 # Stopped by SIGTERM: the checkpoint it writes when it stops.
@@ -115,24 +113,23 @@ else()
   expect_same_histories("stopped by SIGTERM and restarted")
 endif()
 
-# Bad restarts: no such file, not a checkpoint, another lattice.
-run("${FRACSIM}" --xml=deck.xml --quiet --restart=nowhere.h5)
-if(NOT status EQUAL 1 OR NOT err MATCHES "--restart: cannot read the checkpoint 'nowhere.h5'")
-  message(FATAL_ERROR "a missing checkpoint: exit ${status}, ${err}")
-endif()
-run("${FRACSIM}" --xml=deck.xml --quiet --restart=deck.xml)
-if(NOT status EQUAL 1 OR NOT err MATCHES "--restart: 'deck.xml' is not an HDF5 checkpoint")
-  message(FATAL_ERROR "a file that is not a checkpoint: exit ${status}, ${err}")
-endif()
+# Bad restarts: no such file, not a checkpoint, another scheme, another lattice. Each exits 1
+# with a message matching `pattern`.
+function(expect_refused what deck checkpoint pattern)
+  run("${FRACSIM}" --xml=${deck} --quiet --restart=${checkpoint})
+  if(NOT status EQUAL 1 OR NOT err MATCHES "${pattern}")
+    message(FATAL_ERROR "${what}: exit ${status}, ${err}")
+  endif()
+endfunction()
+expect_refused("a missing checkpoint" deck.xml nowhere.h5
+               "--restart: cannot read the checkpoint 'nowhere.h5'")
+expect_refused("a file that is not a checkpoint" deck.xml deck.xml
+               "--restart: 'deck.xml' is not an HDF5 checkpoint")
 string(REPLACE "value=\"${SCHEME}\"" "value=\"Energy Decaying\"" other "${deck}")
 file(WRITE "${WORK}/other_scheme.xml" "${other}")
-run("${FRACSIM}" --xml=other_scheme.xml --quiet --restart=full/checkpoint.h5)
-if(NOT status EQUAL 1 OR NOT err MATCHES "--restart: the checkpoint 'full/checkpoint.h5' was written by a ${SCHEME} run; the deck's Time Integrator/Type is Energy Decaying")
-  message(FATAL_ERROR "a checkpoint of another scheme: exit ${status}, ${err}")
-endif()
+expect_refused("a checkpoint of another scheme" other_scheme.xml full/checkpoint.h5
+               "--restart: the checkpoint 'full/checkpoint.h5' was written by a ${SCHEME} run; the deck's Time Integrator/Type is Energy Decaying")
 string(REPLACE "{0.0, 0.0, 0.4, 0.1}" "{0.0, 0.0, 0.4, 0.12}" taller "${deck}")
 file(WRITE "${WORK}/taller.xml" "${taller}")
-run("${FRACSIM}" --xml=taller.xml --quiet --restart=full/checkpoint.h5)
-if(NOT status EQUAL 1 OR NOT err MATCHES "--restart: the checkpoint 'full/checkpoint.h5' holds [0-9]+ cells and [0-9]+ links; the deck's lattice has")
-  message(FATAL_ERROR "a checkpoint of another lattice: exit ${status}, ${err}")
-endif()
+expect_refused("a checkpoint of another lattice" taller.xml full/checkpoint.h5
+               "--restart: the checkpoint 'full/checkpoint.h5' holds [0-9]+ cells and [0-9]+ links; the deck's lattice has")

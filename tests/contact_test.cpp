@@ -154,13 +154,7 @@ TEST(PolygonContact, FrictionSticksThenSlipsAtTheCoulombLimit) {
 TEST(ContactSystem, UndeformedLatticeNeverTouches) {
   // A Voronoi lattice with every link broken: each cell is on the surface, and still no pair
   // overlaps until the cells move.
-  Teuchos::ParameterList geometry;
-  geometry.set("Type", "Voronoi");
-  auto& voronoi = geometry.sublist("Voronoi");
-  voronoi.set("Domain", Teuchos::Array<double>(std::vector<double>{0.0, 0.0, 0.05, 0.03}));
-  voronoi.set("Cell Size", 0.002);
-  fillDefaults(geometry, geometryValidParameters());
-  const Lattice lattice = buildLattice(geometry, "Geometry", 2400.0, ".");
+  const Lattice lattice = fracsim::testing::voronoiLattice({0.0, 0.0, 0.05, 0.03}, 0.002);
   const auto comm = Teuchos::rcp(new Teuchos::MpiComm<int>(MPI_COMM_WORLD));
   std::vector<int> owner(static_cast<std::size_t>(lattice.numNodes()), 0);
   std::vector<GlobalOrdinal> dofs;

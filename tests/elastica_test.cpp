@@ -3,13 +3,13 @@
 // (Mattiasson's problem) and the cantilever rolled into a circle by an end moment. Also:
 // quadratic convergence, and the same answer on 1 and 2 ranks.
 
-#include "fracsim/geometry/geometry_source.hpp"
 #include "fracsim/geometry/lattice_file.hpp"
-#include "fracsim/io/parameters.hpp"
 #include "fracsim/parallel/link_system.hpp"
 #include "fracsim/parallel/partition.hpp"
 #include "fracsim/solvers/nonlinear_solver.hpp"
 #include "fracsim/solvers/static_problem.hpp"
+
+#include "test_support.hpp"
 
 #include <Teuchos_DefaultMpiComm.hpp>
 #include <gtest/gtest.h>
@@ -233,13 +233,7 @@ TEST(Elastica, OneAndTwoRanksGiveTheSameDisplacements) {
 TEST(CriticalStep, LinkByLinkGershgorinBoundIsTheAssembledStiffnessOne) {
   // The explicit scheme's critical step comes from the Gershgorin bound of M^-1/2 K0 M^-1/2,
   // computed link by link so that K0 is never assembled; the assembled K0 must give the same.
-  Teuchos::ParameterList geometry;
-  geometry.set("Type", "Voronoi");
-  auto& voronoi = geometry.sublist("Voronoi");
-  voronoi.set("Domain", Teuchos::Array<double>(std::vector<double>{0.0, 0.0, 0.06, 0.03}));
-  voronoi.set("Cell Size", 0.002);
-  fillDefaults(geometry, geometryValidParameters());
-  const Lattice lattice = buildLattice(geometry, "Geometry", 2400.0, ".");
+  const Lattice lattice = fracsim::testing::voronoiLattice({0.0, 0.0, 0.06, 0.03}, 0.002);
   const auto comm = Teuchos::rcp(new Teuchos::MpiComm<int>(MPI_COMM_WORLD));
   LinkSystem system(lattice, Material{3.0e10, 1.25e10, 2400.0, 1.0},
                     coordinateBisection(lattice, comm->getSize()), comm);

@@ -2,6 +2,8 @@
 // Helpers shared by the tests that run decks through the program.
 
 #include "fracsim/app/simulation.hpp"
+#include "fracsim/geometry/geometry_source.hpp"
+#include "fracsim/io/parameters.hpp"
 
 #include <gtest/gtest.h>
 #include <mpi.h>
@@ -29,6 +31,18 @@ inline std::filesystem::path scratch(const std::string& suite, const std::string
   }
   MPI_Barrier(MPI_COMM_WORLD);
   return dir;
+}
+
+/// A Voronoi lattice of the concrete density on the rectangle {x0, y0, x1, y1} with cells of
+/// about `cellSize`, as a Geometry list with defaults would build it.
+inline Lattice voronoiLattice(const std::vector<double>& domain, double cellSize) {
+  Teuchos::ParameterList geometry;
+  geometry.set("Type", "Voronoi");
+  auto& voronoi = geometry.sublist("Voronoi");
+  voronoi.set("Domain", Teuchos::Array<double>(domain));
+  voronoi.set("Cell Size", cellSize);
+  fillDefaults(geometry, geometryValidParameters());
+  return buildLattice(geometry, "Geometry", 2400.0, ".");
 }
 
 /// The numbers of a CSV file's rows after its header.
