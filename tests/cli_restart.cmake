@@ -88,8 +88,16 @@ if(MPIEXEC)
 endif()
 
 # Stopped by SIGTERM: the checkpoint it writes when it stops.
-file(REMOVE_RECURSE "${WORK}/results")
-run(timeout --preserve-status -s TERM 1 "${FRACSIM}" --xml=deck.xml --quiet)
+# A signal that comes before the program installed its handlers (a slow start, as under the
+# sanitizers) kills it silently: then try again, later.
+foreach(delay 1 5 25)
+  file(REMOVE_RECURSE "${WORK}/results")
+  run(timeout --preserve-status -s TERM ${delay} "${FRACSIM}" --xml=deck.xml --quiet)
+  if(NOT (status EQUAL 143 AND err STREQUAL ""))
+    break()
+  endif()
+  message(STATUS "SIGTERM after ${delay} s came before the run started; again, later")
+endforeach()
 if(status EQUAL 0)
   message(STATUS "the run ended before SIGTERM; nothing to restart")
 else()

@@ -33,7 +33,8 @@ KOKKOS_INLINE_FUNCTION double stretchStrain(const LinkStrains& e) {
 /// P_ij = (max(eps, 0) / eps_cr)^2 + |psi_i - psi_j| / psi_cr: the link breaks when P >= 1.
 KOKKOS_INLINE_FUNCTION double fractureIndex(const LinkStrains& e, double psi1, double psi2,
                                             double criticalStrain, double criticalRotation) {
-  const double tension = std::fmax(stretchStrain(e), 0.0) / criticalStrain;
+  const double stretch = stretchStrain(e);
+  const double tension = (stretch > 0.0 ? stretch : 0.0) / criticalStrain; // fmax is a call
   return tension * tension + std::fabs(psi1 - psi2) / criticalRotation;
 }
 

@@ -144,17 +144,38 @@ KOKKOS_INLINE_FUNCTION double forceFromGradients(const LinkSection& link, const 
 } // namespace detail
 
 /// linkForce() with the nodes' half angles of rotation given (the force kernels compute them
-/// once per node): the same force to round-off, without trigonometry.
+/// once per node): the same force to round-off, without trigonometry, and in closed form (the
+/// explicit step's kernel: half the instructions of the gradient arrays' general form).
 KOKKOS_INLINE_FUNCTION double linkForce(const LinkSection& link, const double d[6],
                                         const HalfAngle& first, const HalfAngle& second,
                                         double f[6], LinkStrains* strains = nullptr) {
   double cm1 = 0.0, s = 0.0;
   meanRotationFromHalves(first, second, cm1, s);
-  detail::LinkGradients g;
-  detail::linkGradients(link, d, cm1, s, g);
+  const double c = 1.0 + cm1;
+  const double dx = d[3] - d[0], dy = d[4] - d[1];
+  const double ex = link.axisX, ey = link.axisY, inverseLength = 1.0 / link.length;
+  const double a = (ex * dx + ey * dy) * inverseLength;
+  const double b = (-ey * dx + ex * dy) * inverseLength;
+  const double axial = cm1 + c * a + s * b;
+  const double shear = -s * (1.0 + a) + c * b;
+  const double curvature = (d[5] - d[2]) * inverseLength;
   if (strains)
-    *strains = g.strains;
-  return detail::forceFromGradients(link, g, f);
+    *strains = {axial, shear, curvature};
+  const double normal = link.axialStiffness * axial;
+  const double shearForce = link.shearStiffness * shear;
+  const double moment = link.bendingStiffness * curvature;
+  // l (N dSigma/dd + V dGamma/dd + M dK/dd): the translations take N along t1 = c e + s n and
+  // V along t2 = -s e + c n; the rotations the couple l/2 (N Gamma - V (1 + Sigma)) and -+M.
+  const double fx = normal * (c * ex - s * ey) + shearForce * (-s * ex - c * ey);
+  const double fy = normal * (c * ey + s * ex) + shearForce * (-s * ey + c * ex);
+  const double couple = 0.5 * link.length * (normal * shear - shearForce * (1.0 + axial));
+  f[0] = -fx;
+  f[1] = -fy;
+  f[2] = couple - moment;
+  f[3] = fx;
+  f[4] = fy;
+  f[5] = couple + moment;
+  return 0.5 * link.length * (normal * axial + shearForce * shear + moment * curvature);
 }
 
 KOKKOS_INLINE_FUNCTION double linkForce(const LinkSection& link, const double d[6], double f[6],
