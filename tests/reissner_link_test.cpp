@@ -145,6 +145,20 @@ TEST(ReissnerLink, HalfAnglesOfTheNodesGiveTheSameForceWithoutTrigonometryPerLin
   }
 }
 
+TEST(ReissnerLink, HalfAnglesAreCosineMinusOneAndSineOfHalfTheRotation) {
+  // The series below 1 rad and the library above it: both to round-off of each value, with
+  // cos - 1 keeping its relative accuracy however small the rotation.
+  for (double psi = -4.0; psi <= 4.0; psi += 0.0137) {
+    for (const double p : {psi, 1e-9 * psi, 0.999999 * (psi > 0 ? 1.0 : -1.0)}) {
+      const HalfAngle half = halfAngle(p);
+      const double quarter = std::sin(0.25 * p);
+      const double cm1 = -2.0 * quarter * quarter, sine = std::sin(0.5 * p);
+      EXPECT_NEAR(half.cosineMinusOne, cm1, 4e-16 * std::abs(cm1) + 1e-300) << p;
+      EXPECT_NEAR(half.sine, sine, 4e-16 * std::abs(sine) + 1e-300) << p;
+    }
+  }
+}
+
 TEST(ReissnerLink, TangentEqualsCentralDifferencesOfTheForceAtLargeRotations) {
   std::mt19937_64 rng(7);
   std::uniform_real_distribution<double> uniform(-1.0, 1.0);
