@@ -1,5 +1,6 @@
 #include "fracsim/parallel/contact_system.hpp"
 
+#include "fracsim/parallel/gather.hpp"
 #include "fracsim/parallel/link_system.hpp"
 #include "fracsim/physics/polygon_contact.hpp"
 
@@ -443,21 +444,8 @@ void ContactSystem::committedSlips(std::vector<std::uint64_t>& pairs,
   const auto mpi =
       Teuchos::rcp_dynamic_cast<const Teuchos::MpiComm<int>>(ownedMap_->getComm(), true);
   const MPI_Comm comm = *mpi->getRawMpiComm();
-  int size = 1;
-  MPI_Comm_size(comm, &size);
-  const int count = static_cast<int>(localPairs.size());
-  std::vector<int> counts(static_cast<std::size_t>(size)),
-      offsets(static_cast<std::size_t>(size), 0);
-  MPI_Allgather(&count, 1, MPI_INT, counts.data(), 1, MPI_INT, comm);
-  for (int r = 1; r < size; ++r)
-    offsets[r] = offsets[r - 1] + counts[r - 1];
-  const int total = offsets.back() + counts.back();
-  std::vector<std::uint64_t> allPairs(static_cast<std::size_t>(total));
-  std::vector<double> allSlips(static_cast<std::size_t>(total));
-  MPI_Allgatherv(localPairs.data(), count, MPI_UINT64_T, allPairs.data(), counts.data(),
-                 offsets.data(), MPI_UINT64_T, comm);
-  MPI_Allgatherv(localSlips.data(), count, MPI_DOUBLE, allSlips.data(), counts.data(),
-                 offsets.data(), MPI_DOUBLE, comm);
+  const auto allPairs = allGatherConcatenated(localPairs, comm);
+  const auto allSlips = allGatherConcatenated(localSlips, comm);
   std::vector<std::size_t> order(allPairs.size());
   for (std::size_t k = 0; k < order.size(); ++k)
     order[k] = k;

@@ -1,8 +1,8 @@
 #include "fracsim/parallel/link_system.hpp"
 
 #include "fracsim/io/run_times.hpp"
-
 #include "fracsim/parallel/contact_system.hpp"
+#include "fracsim/parallel/gather.hpp"
 
 #include "fracsim/physics/energy_consistent_link.hpp"
 #include "fracsim/physics/fracture.hpp"
@@ -719,16 +719,7 @@ std::vector<LinkSystem::Failure> LinkSystem::collectFailures() const {
   for (std::size_t i = 0; i < localLinks_.size(); ++i)
     if (indexHost(i) >= 1.0)
       local.insert(local.end(), {static_cast<double>(localLinks_[i]), indexHost(i), energyHost(i)});
-  const int size = comm_->getSize();
-  int count = static_cast<int>(local.size());
-  std::vector<int> perRank(static_cast<std::size_t>(size)),
-      offsets(static_cast<std::size_t>(size), 0);
-  Teuchos::gatherAll(*comm_, 1, &count, size, perRank.data());
-  for (int r = 1; r < size; ++r)
-    offsets[r] = offsets[r - 1] + perRank[r - 1];
-  std::vector<double> all(static_cast<std::size_t>(offsets.back() + perRank.back()));
-  MPI_Allgatherv(local.data(), count, MPI_DOUBLE, all.data(), perRank.data(), offsets.data(),
-                 MPI_DOUBLE, mpiComm());
+  const auto all = allGatherConcatenated(local, mpiComm());
   std::vector<Failure> failures;
   for (std::size_t i = 0; i + 2 < all.size(); i += 3)
     failures.push_back({static_cast<int>(all[i]), all[i + 1], all[i + 2]});
