@@ -139,27 +139,58 @@ std::vector<char> constrainedDofs(const Conditions& conditions, int numNodes) {
   return constrained;
 }
 
-std::vector<double> prescribedValues(const Conditions& conditions, int numNodes, double t) {
-  std::vector<double> values(3 * static_cast<std::size_t>(numNodes), 0.0);
-  for (const auto& condition : conditions.dirichlet) {
-    const double value = condition.displacement * condition.function(t);
-    for (int node : condition.nodes)
-      for (int d = 0; d < 3; ++d)
-        if (condition.dofs[d])
-          values[3 * static_cast<std::size_t>(node) + d] = value;
-  }
-  return values;
+OwnedConditions::OwnedConditions(const Conditions& conditions, const std::vector<int>& ownedNodes,
+                                 int numNodes)
+    : conditions_(conditions) {
+  std::vector<int> ownedRow(static_cast<std::size_t>(numNodes), -1);
+  for (std::size_t i = 0; i < ownedNodes.size(); ++i)
+    ownedRow[ownedNodes[i]] = static_cast<int>(i);
+  const auto& loads = conditions.loads;
+  for (std::size_t k = 0; k < loads.size(); ++k)
+    for (int node : loads[k].nodes)
+      if (ownedRow[node] >= 0)
+        for (int dof = 0; dof < 3; ++dof)
+          loadTerms_.push_back(
+              {3 * ownedRow[node] + dof, static_cast<int>(k), loads[k].totalForce[dof]});
+  std::vector<PrescribedTerm> rowTerm(3 * ownedNodes.size(), PrescribedTerm{-1, 0.0});
+  const auto& dirichlet = conditions.dirichlet;
+  for (std::size_t k = 0; k < dirichlet.size(); ++k)
+    for (int node : dirichlet[k].nodes)
+      if (ownedRow[node] >= 0)
+        for (int dof = 0; dof < 3; ++dof)
+          if (dirichlet[k].dofs[dof])
+            rowTerm[3 * ownedRow[node] + dof] = {static_cast<int>(k), dirichlet[k].displacement};
+  for (std::size_t row = 0; row < rowTerm.size(); ++row)
+    if (rowTerm[row].condition >= 0) {
+      constrainedRows_.push_back(static_cast<int>(row));
+      prescribedTerms_.push_back(rowTerm[row]);
+    }
 }
 
-std::vector<double> externalForces(const Conditions& conditions, int numNodes, double t) {
-  std::vector<double> forces(3 * static_cast<std::size_t>(numNodes), 0.0);
-  for (const auto& load : conditions.loads) {
-    const double share = load.function(t) / static_cast<double>(load.nodes.size());
-    for (int node : load.nodes)
-      for (int d = 0; d < 3; ++d)
-        forces[3 * static_cast<std::size_t>(node) + d] += share * load.totalForce[d];
-  }
-  return forces;
+void OwnedConditions::addExternalForces(double t, double* forces) const {
+  const auto& loads = conditions_.loads;
+  std::vector<double> share(loads.size());
+  for (std::size_t k = 0; k < loads.size(); ++k) // each node's share, as the load defines it
+    share[k] = loads[k].function(t) / static_cast<double>(loads[k].nodes.size());
+  for (const LoadTerm& term : loadTerms_)
+    forces[term.row] += share[term.load] * term.factor;
+}
+
+void OwnedConditions::prescribedValues(double t, std::vector<double>& values) const {
+  const auto& dirichlet = conditions_.dirichlet;
+  std::vector<double> scale(dirichlet.size());
+  for (std::size_t k = 0; k < dirichlet.size(); ++k)
+    scale[k] = dirichlet[k].function(t);
+  values.resize(prescribedTerms_.size());
+  for (std::size_t i = 0; i < prescribedTerms_.size(); ++i)
+    values[i] = prescribedTerms_[i].amplitude * scale[prescribedTerms_[i].condition];
+}
+
+void OwnedConditions::setPrescribedValues(double t, double* rows) const {
+  std::vector<double> values;
+  prescribedValues(t, values);
+  for (std::size_t i = 0; i < values.size(); ++i)
+    rows[constrainedRows_[i]] = values[i];
 }
 
 } // namespace fracsim

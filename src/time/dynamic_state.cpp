@@ -18,14 +18,12 @@ namespace fracsim {
 
 DynamicState::DynamicState(IntegratorContext& c)
     : context(c), d(c.system.ownedMap()), v(c.system.ownedMap()), a(c.system.ownedMap()),
-      mass(c.system.ownedMap()), inverseMass(c.system.ownedMap()) {
+      mass(c.system.ownedMap()), inverseMass(c.system.ownedMap()),
+      ownedConditions_(c.model.conditions, c.system.ownedNodes(), c.model.lattice.numNodes()) {
   const Model& model = c.model;
   const auto& owned = c.system.ownedNodes();
   constrained = constrainedDofs(model.conditions, model.lattice.numNodes());
-  for (std::size_t i = 0; i < owned.size(); ++i)
-    for (int k = 0; k < 3; ++k)
-      if (constrained[3 * static_cast<std::size_t>(owned[i]) + k])
-        constrainedRows.push_back(static_cast<int>(3 * i + k));
+  constrainedRows = ownedConditions_.constrainedRows();
   c.system.setConstrainedDofs(constrained, c.system.typicalStiffness());
   {
     const auto m = mass.getLocalViewHost(Tpetra::Access::OverwriteAll);
@@ -43,28 +41,6 @@ DynamicState::DynamicState(IntegratorContext& c)
             velocity(3 * i + k, 0) = initial.velocity[k];
   }
   inverseMass.reciprocal(mass);
-  // The loads and prescribed motions of the owned rows, so that a step costs what they touch,
-  // not a vector of every dof of the lattice.
-  std::vector<int> ownedRow(static_cast<std::size_t>(model.lattice.numNodes()), -1);
-  for (std::size_t i = 0; i < owned.size(); ++i)
-    ownedRow[owned[i]] = static_cast<int>(i);
-  const auto& loads = model.conditions.loads;
-  for (std::size_t k = 0; k < loads.size(); ++k)
-    for (int node : loads[k].nodes)
-      if (ownedRow[node] >= 0)
-        for (int dof = 0; dof < 3; ++dof)
-          loadTerms_.push_back(
-              {3 * ownedRow[node] + dof, static_cast<int>(k), loads[k].totalForce[dof]});
-  std::vector<PrescribedTerm> rowTerm(3 * owned.size(), PrescribedTerm{-1, 0.0});
-  const auto& dirichlet = model.conditions.dirichlet;
-  for (std::size_t k = 0; k < dirichlet.size(); ++k)
-    for (int node : dirichlet[k].nodes)
-      if (ownedRow[node] >= 0)
-        for (int dof = 0; dof < 3; ++dof)
-          if (dirichlet[k].dofs[dof])
-            rowTerm[3 * ownedRow[node] + dof] = {static_cast<int>(k), dirichlet[k].displacement};
-  for (int row : constrainedRows)
-    prescribedTerms_.push_back(rowTerm[row]);
   rayleighMass = model.time.rayleighMass;
   rayleighStiffness = model.time.rayleighStiffness;
   // K0 is needed by stiffness damping only (the critical step comes from the links).
@@ -77,33 +53,19 @@ DynamicState::DynamicState(IntegratorContext& c)
 }
 
 void DynamicState::externalForce(double t, Vector& force) const {
-  const auto& loads = context.model.conditions.loads;
-  std::vector<double> scale(loads.size());
-  for (std::size_t k = 0; k < loads.size(); ++k) // each node's share, as the load defines it
-    scale[k] = loads[k].function(t) / static_cast<double>(loads[k].nodes.size());
   force.putScalar(0.0);
   const auto view = force.getLocalViewHost(Tpetra::Access::ReadWrite);
-  for (const LoadTerm& term : loadTerms_)
-    view(term.row, 0) += scale[term.load] * term.factor;
+  ownedConditions_.addExternalForces(t, view.data());
 }
 
 void DynamicState::prescribedRowValues(double t, std::vector<double>& values) const {
-  const auto& conditions = context.model.conditions.dirichlet;
-  std::vector<double> scale(conditions.size());
-  for (std::size_t k = 0; k < conditions.size(); ++k)
-    scale[k] = conditions[k].function(t);
-  values.resize(prescribedTerms_.size());
-  for (std::size_t i = 0; i < prescribedTerms_.size(); ++i)
-    values[i] = prescribedTerms_[i].amplitude * scale[prescribedTerms_[i].condition];
+  ownedConditions_.prescribedValues(t, values);
 }
 
 void DynamicState::prescribedValues(double t, Vector& values) const {
-  std::vector<double> rowValues;
-  prescribedRowValues(t, rowValues);
   values.putScalar(0.0);
-  const auto view = values.getLocalViewHost(Tpetra::Access::ReadWrite);
-  for (std::size_t i = 0; i < constrainedRows.size(); ++i)
-    view(constrainedRows[i], 0) = rowValues[i];
+  ownedConditions_.setPrescribedValues(t,
+                                       values.getLocalViewHost(Tpetra::Access::ReadWrite).data());
 }
 
 void DynamicState::predict(double dt, const Vector& prescribed, Vector& x) const {

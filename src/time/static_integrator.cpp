@@ -47,6 +47,7 @@ public:
     const bool root = c.system.comm()->getRank() == 0;
 
     const auto constrained = constrainedDofs(model.conditions, numNodes);
+    const OwnedConditions ownedConditions(model.conditions, ownedNodes, numNodes);
     c.system.setConstrainedDofs(constrained, c.system.typicalStiffness());
     NonlinearSolver solver(c.system, parameters, constrained);
     StaticProblem problem(c.system);
@@ -70,8 +71,12 @@ public:
     c.progress.start(steps, finalTime);
     for (int k = 1; k <= steps; ++k) {
       const double t = finalTime * k / steps;
-      c.system.scatterOwned(prescribedValues(model.conditions, numNodes, t), prescribed);
-      c.system.scatterOwned(externalForces(model.conditions, numNodes, t), problem.externalForce());
+      prescribed.putScalar(0.0);
+      ownedConditions.setPrescribedValues(
+          t, prescribed.getLocalViewHost(Tpetra::Access::ReadWrite).data());
+      problem.externalForce().putScalar(0.0);
+      ownedConditions.addExternalForces(
+          t, problem.externalForce().getLocalViewHost(Tpetra::Access::ReadWrite).data());
       previousX.update(1.0, x, 0.0);
       previousInternal.update(1.0, internal, 0.0);
       // Start from the prescribed values: Newton then never has to move constrained dofs.

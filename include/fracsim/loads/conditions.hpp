@@ -58,12 +58,40 @@ Conditions readConditions(const Teuchos::ParameterList& deck, const Lattice& lat
 /// One flag per global dof (3 * node + {u, v, psi}): whether a boundary condition prescribes it.
 std::vector<char> constrainedDofs(const Conditions& conditions, int numNodes);
 
-/// The prescribed value of every constrained dof at time t, per global dof (later conditions
-/// override earlier ones on shared dofs); 0 elsewhere.
-std::vector<double> prescribedValues(const Conditions& conditions, int numNodes, double t);
+/// The loads and prescribed motions of one rank's owned rows (3 per owned node, u v psi, in
+/// owned order): evaluating them costs what they touch, not a vector of every dof of the
+/// lattice. `conditions` must outlive it.
+class OwnedConditions {
+public:
+  OwnedConditions(const Conditions& conditions, const std::vector<int>& ownedNodes, int numNodes);
+  /// The owned rows a boundary condition prescribes, ascending.
+  const std::vector<int>& constrainedRows() const { return constrainedRows_; }
+  /// Adds the external nodal forces at time t [N, N m] into `forces` (3 per owned node).
+  void addExternalForces(double t, double* forces) const;
+  /// The prescribed values at time t of constrainedRows(), in that order (later conditions
+  /// override earlier ones on shared dofs).
+  void prescribedValues(double t, std::vector<double>& values) const;
+  /// Sets the constrained rows of `rows` (3 per owned node) to their values at time t; the
+  /// other rows are left as they are.
+  void setPrescribedValues(double t, double* rows) const;
 
-/// The external nodal forces at time t, per global dof [N, N m].
-std::vector<double> externalForces(const Conditions& conditions, int numNodes, double t);
+private:
+  /// One owned row of a load: forces[row] += f(t) / (its node count) * factor, the load's
+  /// total force component; loads in deck order.
+  struct LoadTerm {
+    int row, load;
+    double factor;
+  };
+  /// The condition of a constrained row (the last in deck order that sets it) and its amplitude.
+  struct PrescribedTerm {
+    int condition;
+    double amplitude;
+  };
+  const Conditions& conditions_;
+  std::vector<LoadTerm> loadTerms_;
+  std::vector<int> constrainedRows_;
+  std::vector<PrescribedTerm> prescribedTerms_; ///< per constrainedRows_ entry
+};
 
 /// The dof mask of a "Dofs" string such as "u v psi"; InputError naming `path` on an unknown
 /// or repeated name.

@@ -4,6 +4,7 @@
 // central differences, and the output of a step with its energy terms.
 
 #include "fracsim/io/histories.hpp"
+#include "fracsim/loads/conditions.hpp"
 #include "fracsim/parallel/link_system.hpp"
 #include "fracsim/time/integrator.hpp"
 
@@ -39,19 +40,7 @@ public:
   int cutSteps = 0; ///< steps advanceCutting() took in sub-steps so far
 
 private:
-  /// One owned row of a load: force(row) += f(t) / (its node count) * factor (the load's
-  /// total force component), loads in deck order.
-  struct LoadTerm {
-    int row, load;
-    double factor;
-  };
-  /// One constrained row's condition (the last in deck order that sets it) and its amplitude.
-  struct PrescribedTerm {
-    int condition;
-    double amplitude;
-  };
-  std::vector<LoadTerm> loadTerms_;
-  std::vector<PrescribedTerm> prescribedTerms_; ///< per constrainedRows entry
+  OwnedConditions ownedConditions_; ///< the loads and supports of the owned rows
 
 public:
   /// External forces at time t into `force`.
