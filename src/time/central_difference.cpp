@@ -37,12 +37,13 @@ struct LeapfrogUpdate {
   using value_type = double[];
   using size_type = int;
   static constexpr int kKinetic = 0, kExternalWork = 1, kDampingWork = 2;
+  static constexpr int kSupportWork = 3; ///< not summed here: the caller adds it to the sums
   const unsigned value_count = 3;
 
   ConstView external, nextExternal, internal, damping, mass, inverseMass;
-  View previous;     ///< v_{n+1/2} in; it stays, for outputs and a second pass
-  View velocity;     ///< v_{n+3/2} out
-  View acceleration; ///< a out
+  ConstView previous; ///< v_{n+1/2} in; it stays, for outputs and a second pass
+  View velocity;      ///< v_{n+3/2} out
+  View acceleration;  ///< a out
   double dt;
   bool damped;
 
@@ -153,7 +154,9 @@ public:
     };
 
     // v_{n+3/2} from v_{n+1/2} (in *previousHalf) and the forces at t_{n+1}, all rows at once;
-    // returns the step's kinetic energy, external work and damping work (collective).
+    // returns this rank's sums of the step's energy terms (LeapfrogUpdate's indices; the support
+    // work is the caller's).
+    using Sums = std::array<double, 4>;
     const bool damped = s.damped();
     auto updateVelocity = [&]() {
       LeapfrogUpdate update;
@@ -163,17 +166,23 @@ public:
       update.damping = damping.getLocalViewDevice(Tpetra::Access::ReadOnly);
       update.mass = s.mass.getLocalViewDevice(Tpetra::Access::ReadOnly);
       update.inverseMass = s.inverseMass.getLocalViewDevice(Tpetra::Access::ReadOnly);
-      update.previous = previousHalf->getLocalViewDevice(Tpetra::Access::ReadWrite);
+      update.previous = previousHalf->getLocalViewDevice(Tpetra::Access::ReadOnly);
       update.velocity = halfVelocity->getLocalViewDevice(Tpetra::Access::OverwriteAll);
       update.acceleration = accelerationNext.getLocalViewDevice(Tpetra::Access::OverwriteAll);
       update.dt = dt;
       update.damped = damped;
-      std::array<double, 3> local{}, global{};
+      Sums local{};
       Kokkos::parallel_reduce(
           "leapfrog update",
           Kokkos::RangePolicy<ExecutionSpace>(0, static_cast<int>(update.previous.extent(0))),
           update, local.data());
-      MPI_Allreduce(local.data(), global.data(), 3, MPI_DOUBLE, MPI_SUM, c.system.mpiComm());
+      return local;
+    };
+    // One reduction a step carries all the terms (collective).
+    auto overRanks = [&](const Sums& local) {
+      Sums global{};
+      MPI_Allreduce(local.data(), global.data(), static_cast<int>(local.size()), MPI_DOUBLE,
+                    MPI_SUM, c.system.mpiComm());
       return global;
     };
 
@@ -208,21 +217,18 @@ public:
       // that removing them causes, which books the break exactly in the scheme's own energy:
       // cells a compressed link pressed into each other now store contact energy W_c instead.
       if (failing > 0 && c.fracture.breakFound(next, 0, false) > 0) {
-        const double before =
-            0.5 * sums[LeapfrogUpdate::kKinetic] + s.energy.stored + c.system.contactPotential();
+        const double before = 0.5 * overRanks(sums)[LeapfrogUpdate::kKinetic] + s.energy.stored +
+                              c.system.contactPotential();
         s.energy.stored = c.system.internalForce(s.d, internal);
         sums = updateVelocity();
-        c.fracture.addEnergy(before - (0.5 * sums[LeapfrogUpdate::kKinetic] + s.energy.stored +
-                                       c.system.contactPotential()));
+        c.fracture.addEnergy(before - (0.5 * overRanks(sums)[LeapfrogUpdate::kKinetic] +
+                                       s.energy.stored + c.system.contactPotential()));
       }
       c.system.commitContact();
 
-      // Energy terms over [t_n, t_{n+1}]: trapezoidal power of loads, damping at mid-step.
-      s.energy.externalWork += sums[LeapfrogUpdate::kExternalWork];
-      s.energy.damping += sums[LeapfrogUpdate::kDampingWork];
       // Work of the supports on prescribed dofs: the reaction M a + F_int - F_ext there, with
       // the acceleration of the prescribed motion, (p(t_{n+2}) - 2 p(t_{n+1}) + p(t_n)) / dt^2.
-      double supportWork = 0.0;
+      double& supportWork = sums[LeapfrogUpdate::kSupportWork];
       if (!s.constrainedRows.empty()) {
         s.prescribedRowValues(next + dt, prescribedAhead);
         const auto r = reaction.getLocalViewHost(Tpetra::Access::ReadWrite);
@@ -239,15 +245,17 @@ public:
           r(row, 0) = nextReaction[i];
         }
       }
-      double totalSupportWork = 0.0;
-      MPI_Allreduce(&supportWork, &totalSupportWork, 1, MPI_DOUBLE, MPI_SUM, c.system.mpiComm());
-      s.energy.externalWork += totalSupportWork;
       std::swap(external, nextExternal);
 
-      // The leapfrog's own kinetic energy, 1/2 v_{n-1/2}' M v_{n+1/2}: with it the energy of a
-      // linear lattice is conserved exactly (the mean velocity's is off by (omega dt / 2)^2).
-      // Every step has it: an instability shows first as energy from nowhere.
-      s.energy.kinetic = 0.5 * sums[LeapfrogUpdate::kKinetic];
+      // Energy terms over [t_n, t_{n+1}]: trapezoidal power of loads and supports, damping at
+      // mid-step, and the leapfrog's own kinetic energy, 1/2 v_{n-1/2}' M v_{n+1/2}: with it the
+      // energy of a linear lattice is conserved exactly (the mean velocity's is off by
+      // (omega dt / 2)^2). Every step has it: an instability shows first as energy from nowhere.
+      const Sums totals = overRanks(sums);
+      s.energy.externalWork += totals[LeapfrogUpdate::kExternalWork];
+      s.energy.damping += totals[LeapfrogUpdate::kDampingWork];
+      s.energy.externalWork += totals[LeapfrogUpdate::kSupportWork];
+      s.energy.kinetic = 0.5 * totals[LeapfrogUpdate::kKinetic];
       if (s.isFieldStep(n + 1, steps)) {
         // Velocity at t_{n+1} as the mean of the half steps around it.
         s.v.update(0.5, *previousHalf, 0.5, *halfVelocity, 0.0);
