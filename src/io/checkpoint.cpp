@@ -55,6 +55,11 @@ double readScalar(hid_t file, const char* name, const std::string& path) {
   return values[0];
 }
 
+/// A number the checkpoints of earlier versions do not hold: `absent` then.
+double readOptionalScalar(hid_t file, const char* name, const std::string& path, double absent) {
+  return H5Lexists(file, name, H5P_DEFAULT) > 0 ? readScalar(file, name, path) : absent;
+}
+
 } // namespace
 
 void writeCheckpoint(const std::string& path, const Checkpoint& c) {
@@ -128,10 +133,8 @@ Checkpoint readCheckpoint(const std::string& path) {
     c.externalWork = readScalar(file, "external_work", path);
     c.damping = readScalar(file, "damping", path);
     c.numerical = readScalar(file, "numerical", path);
-    if (H5Lexists(file, "initial_energy", H5P_DEFAULT) > 0)
-      c.initialEnergy = readScalar(file, "initial_energy", path);
-    if (H5Lexists(file, "start_up_error", H5P_DEFAULT) > 0)
-      c.startUpError = readScalar(file, "start_up_error", path);
+    c.initialEnergy = readOptionalScalar(file, "initial_energy", path, 0.0);
+    c.startUpError = readOptionalScalar(file, "start_up_error", path, 0.0);
     c.slipPairs = readArray<std::uint64_t>(file, "contact_slip_pairs", H5T_NATIVE_UINT64, path);
     c.slips = readArray<double>(file, "contact_slips", H5T_NATIVE_DOUBLE, path);
     c.contactPotential = readScalar(file, "contact_potential", path);

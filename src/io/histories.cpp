@@ -78,7 +78,11 @@ void EnergyHistory::write(double time, const EnergyTerms& e) {
 void EnergyHistory::continueFrom(const std::string& previous, double until, double period) {
   const auto first = file_.copyRows(previous, until, period);
   if (first.size() >= 4) {
-    initialEnergy_ = first[1] + first[2] + first[3]; // kinetic + stored + contact
+    EnergyTerms row; // time,kinetic,stored,contact,...
+    row.kinetic = first[1];
+    row.stored = first[2];
+    row.contact = first[3];
+    initialEnergy_ = row.held();
     first_ = false;
   }
 }

@@ -191,14 +191,14 @@ private:
   SolveReport& report_;
 };
 
-/// GMRES to the relative residual NOX asks for (1e-9), restarted after `blocks` vectors.
-void setGmres(Teuchos::ParameterList& list, int blocks) {
+/// GMRES to the relative residual NOX asks for (1e-9), restarted after 200 vectors.
+void setGmres(Teuchos::ParameterList& list) {
   list.set("Linear Solver Type", "Belos");
   auto& belos = list.sublist("Linear Solver Types").sublist("Belos");
   belos.set("Solver Type", "Pseudo Block GMRES");
   auto& gmres = belos.sublist("Solver Types").sublist("Pseudo Block GMRES");
   gmres.set("Maximum Iterations", 1000);
-  gmres.set("Num Blocks", blocks);
+  gmres.set("Num Blocks", 200);
   gmres.set("Convergence Tolerance", 1e-9);
 }
 
@@ -210,7 +210,7 @@ void setGmres(Teuchos::ParameterList& list, int blocks) {
 Teuchos::ParameterList defaultLinearSolver(int ranks, Jacobian jacobian, long long dofs) {
   Teuchos::ParameterList list("Linear Solver");
   if (jacobian == Jacobian::MassDominated && (ranks > 1 || dofs > kDirectSolverMaxDofs)) {
-    setGmres(list, 200);
+    setGmres(list);
     list.set("Preconditioner Type", "Ifpack2");
     auto& ifpack2 = list.sublist("Preconditioner Types").sublist("Ifpack2");
     ifpack2.set("Prec Type", "RELAXATION");
@@ -226,7 +226,7 @@ Teuchos::ParameterList defaultLinearSolver(int ranks, Jacobian jacobian, long lo
         .set("Refactorization Policy", "NoPivotOnRefactorization");
     return list;
   }
-  setGmres(list, 200);
+  setGmres(list);
   list.set("Preconditioner Type", "Ifpack2");
   auto& ifpack2 = list.sublist("Preconditioner Types").sublist("Ifpack2");
   ifpack2.set("Prec Type", "AMESOS2");
