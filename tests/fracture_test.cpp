@@ -18,6 +18,7 @@
 #include <iostream>
 #include <iterator>
 #include <numeric>
+#include <random>
 #include <sstream>
 
 namespace fs = std::filesystem;
@@ -136,6 +137,40 @@ TEST(Criterion, OnlyTensionAndRelativeRotationCount) {
   EXPECT_NEAR(fractureIndex({1e-4, 0.0, 0.0}, 0.0, 0.0, 1e-4, 1e-3), 1.0, 1e-12);
   EXPECT_NEAR(fractureIndex({0.0, 0.0, 0.0}, 0.3e-3, -0.2e-3, 1e-4, 1e-3), 0.5, 1e-12);
   (void)rotated;
+}
+
+TEST(Criterion, CheapBoundNeverHidesAFailure) {
+  // The force kernel skips the exact index where the bound says P < 0.99: it must never say
+  // so of a link at P >= 0.99, and it must say so of links well below their thresholds (or
+  // it saves nothing). Strains from compression to 50 % tension, shear and relative rotations
+  // up to twice the thresholds, on a logarithmic scale so that every size is sampled.
+  std::mt19937_64 random(7);
+  std::uniform_real_distribution<double> exponent(-9.0, std::log10(0.5)), unit(-1.0, 1.0);
+  const double criticalStrain = 1e-4, criticalRotation = 1e-3;
+  int hidden = 0, skipped = 0, farBelow = 0;
+  for (int i = 0; i < 1000000; ++i) {
+    const double sign = unit(random) < 0.0 ? -1.0 : 1.0;
+    const LinkStrains e{sign * std::pow(10.0, exponent(random)),
+                        unit(random) * std::pow(10.0, exponent(random)), 0.0};
+    const double psi1 = unit(random) * criticalRotation, psi2 = unit(random) * criticalRotation;
+    const double index = fractureIndex(e, psi1, psi2, criticalStrain, criticalRotation);
+    const bool may = fractureIndexMayReachOne(e, psi1, psi2, criticalStrain, criticalRotation);
+    if (!may && index >= 0.99)
+      ++hidden;
+    if (index < 0.5) {
+      ++farBelow;
+      skipped += may ? 0 : 1;
+    }
+  }
+  EXPECT_EQ(hidden, 0);
+  EXPECT_GT(skipped, 0.95 * farBelow);
+  // Exactly at the threshold, and not-a-number strains, go to the exact index.
+  EXPECT_TRUE(fractureIndexMayReachOne({1e-4, 0.0, 0.0}, 0.0, 0.0, 1e-4, 1e-3));
+  EXPECT_TRUE(fractureIndexMayReachOne({0.0, 0.0, 0.0}, 0.5e-3, -0.5e-3, 1e-4, 1e-3));
+  EXPECT_TRUE(fractureIndexMayReachOne({std::nan(""), 0.0, 0.0}, 0.0, 0.0, 1e-4, 1e-3));
+  EXPECT_FALSE(fractureIndexMayReachOne({5e-5, 1e-5, 0.0}, 1e-4, -1e-4, 1e-4, 1e-3));
+  // The thresholds of a lattice without fracture parameters (1e100) never fail a link.
+  EXPECT_FALSE(fractureIndexMayReachOne({0.1, 0.1, 0.0}, 0.0, 0.0, 1e100, 1e100));
 }
 
 TEST(TensionBar, StaticBreaksAtFourEaEpsCr) {

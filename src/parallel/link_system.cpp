@@ -68,40 +68,37 @@ LinkSystem::LinkSystem(const Lattice& lattice, const Material& material,
   importer_ = Teuchos::rcp(new Import(ownedMap_, overlapMap_));
   overlapDisplacement_ = Teuchos::rcp(new Vector(overlapMap_));
   overlapPrevious_ = Teuchos::rcp(new Vector(overlapMap_));
-  halfAngles_ = Kokkos::View<double* [2], DeviceType>("node half angles", localNodes_.size());
-  scratchForce_ = Teuchos::rcp(new Vector(ownedMap_));
+  halfAngles_ = Kokkos::View<HalfAngle*, DeviceType>("node half angles", localNodes_.size());
 
-  // Link data for the kernels.
+  // Link data for the kernels: one record per link, read whole.
   const int numLocalLinks = static_cast<int>(localLinks_.size());
-  linkNodes_ = Kokkos::View<int* [2], DeviceType>("link nodes", numLocalLinks);
-  linkSection_ = Kokkos::View<double* [6], DeviceType>("link sections", numLocalLinks);
-  linkIntact_ = Kokkos::View<int*, DeviceType>("link intact", numLocalLinks);
-  linkThreshold_ = Kokkos::View<double* [2], DeviceType>("link thresholds", numLocalLinks);
-  Kokkos::deep_copy(linkThreshold_, 1.0e300); // no failure until thresholds are set
-  linkCountsEnergy_ = Kokkos::View<int*, DeviceType>("link counts energy", numLocalLinks);
+  linkNodes_ = Kokkos::View<LinkEnds*, DeviceType>("link nodes", numLocalLinks);
+  linkSection_ = Kokkos::View<LinkSection*, DeviceType>("link sections", numLocalLinks);
+  linkState_ = Kokkos::View<unsigned char*, DeviceType>("link state", numLocalLinks);
+  linkThreshold_ = Kokkos::View<LinkThresholds*, DeviceType>("link thresholds", numLocalLinks);
+  // No failure until thresholds are set (1e100: its square and cube stay finite).
+  Kokkos::deep_copy(linkThreshold_, LinkThresholds{1.0e100, 1.0e100});
+  failureList_ = Kokkos::View<Failure*, DeviceType>("failing links", 64);
+  failureCount_ = Kokkos::View<int, DeviceType>("failing link count");
   auto nodesHost = Kokkos::create_mirror_view(linkNodes_);
   auto sectionHost = Kokkos::create_mirror_view(linkSection_);
-  auto intactHost = Kokkos::create_mirror_view(linkIntact_);
-  auto countsHost = Kokkos::create_mirror_view(linkCountsEnergy_);
+  auto stateHost = Kokkos::create_mirror_view(linkState_);
   const double E = material.youngsModulus, G = material.shearModulus;
   for (int i = 0; i < numLocalLinks; ++i) {
     const int k = localLinks_[i];
-    nodesHost(i, 0) = localIndex[lattice.linkNode1[k]];
-    nodesHost(i, 1) = localIndex[lattice.linkNode2[k]];
+    nodesHost(i) = {localIndex[lattice.linkNode1[k]], localIndex[lattice.linkNode2[k]]};
     const double angle = lattice.linkOrientation[k];
-    sectionHost(i, 0) = lattice.linkLength[k];
-    sectionHost(i, 1) = std::cos(angle);
-    sectionHost(i, 2) = std::sin(angle);
-    sectionHost(i, 3) = E * lattice.linkArea[k];
-    sectionHost(i, 4) = G * material.shearCorrection * lattice.linkArea[k];
-    sectionHost(i, 5) = E * lattice.linkSecondMoment[k];
-    intactHost(i) = 1;
-    countsHost(i) = owner[lattice.linkNode1[k]] == rank ? 1 : 0;
+    sectionHost(i) = {lattice.linkLength[k],
+                      std::cos(angle),
+                      std::sin(angle),
+                      E * lattice.linkArea[k],
+                      G * material.shearCorrection * lattice.linkArea[k],
+                      E * lattice.linkSecondMoment[k]};
+    stateHost(i) = kIntact | (owner[lattice.linkNode1[k]] == rank ? kCountsEnergy : 0);
   }
   Kokkos::deep_copy(linkNodes_, nodesHost);
   Kokkos::deep_copy(linkSection_, sectionHost);
-  Kokkos::deep_copy(linkIntact_, intactHost);
-  Kokkos::deep_copy(linkCountsEnergy_, countsHost);
+  Kokkos::deep_copy(linkState_, stateHost);
   dofConstrained_ = Kokkos::View<int*, DeviceType>("dof constrained", 3 * localNodes_.size());
   ownedConstrainedDofs_ = Kokkos::View<int*, DeviceType>("owned constrained dofs", 0);
 
@@ -163,7 +160,7 @@ void LinkSystem::buildGraph() const {
   const int numLocalLinks = static_cast<int>(nodesHost.extent(0));
   std::vector<std::array<int, 2>> pairs;
   for (int i = 0; i < numLocalLinks; ++i)
-    pairs.push_back({nodesHost(i, 0), nodesHost(i, 1)});
+    pairs.push_back({nodesHost(i).first, nodesHost(i).second});
   for (const auto& coupling : contactCouplings_)
     pairs.push_back({localIndex_[coupling[0]], localIndex_[coupling[1]]});
   for (const auto& pair : pairs) {
@@ -224,7 +221,7 @@ bool LinkSystem::addContactCouplings() {
   importer_ = Teuchos::rcp(new Import(ownedMap_, overlapMap_));
   overlapDisplacement_ = Teuchos::rcp(new Vector(overlapMap_));
   overlapPrevious_ = Teuchos::rcp(new Vector(overlapMap_));
-  halfAngles_ = Kokkos::View<double* [2], DeviceType>("node half angles", localNodes_.size());
+  halfAngles_ = Kokkos::View<HalfAngle*, DeviceType>("node half angles", localNodes_.size());
   dofConstrained_ = Kokkos::View<int*, DeviceType>("dof constrained", 3 * localNodes_.size());
   if (!constrainedFlags_.empty())
     setConstrainedDofs(constrainedFlags_, constrainedDiagonal_);
@@ -288,11 +285,9 @@ double LinkSystem::initialStiffnessGershgorinBound() const {
       KOKKOS_LAMBDA(const int k) {
         const double undeformed[6] = {0.0, 0.0, 0.0, 0.0, 0.0, 0.0};
         double force[6], stiffness[36];
-        const LinkSection section{sections(k, 0), sections(k, 1), sections(k, 2),
-                                  sections(k, 3), sections(k, 4), sections(k, 5)};
-        linkForceAndTangent(section, undeformed, force, stiffness);
+        linkForceAndTangent(sections(k), undeformed, force, stiffness);
         for (int a = 0; a < 2; ++a) {
-          const int node = nodes(k, a), other = nodes(k, 1 - a);
+          const int node = nodes(k)[a], other = nodes(k)[1 - a];
           if (node >= numOwned)
             continue;
           for (int r = 0; r < 3; ++r) {
@@ -362,10 +357,10 @@ void LinkSystem::setConstrainedDofs(const std::vector<char>& constrained, double
 }
 
 void LinkSystem::setBrokenLinks(const std::vector<char>& broken) {
-  auto host = Kokkos::create_mirror_view(linkIntact_);
+  auto host = Kokkos::create_mirror_view_and_copy(Kokkos::HostSpace(), linkState_);
   for (std::size_t i = 0; i < localLinks_.size(); ++i)
-    host(i) = broken[localLinks_[i]] ? 0 : 1;
-  Kokkos::deep_copy(linkIntact_, host);
+    host(i) = broken[localLinks_[i]] ? host(i) & ~kIntact : host(i) | kIntact;
+  Kokkos::deep_copy(linkState_, host);
   if (contact_)
     contact_->setBrokenLinks(broken);
 }
@@ -374,8 +369,7 @@ void LinkSystem::setThresholds(const std::vector<double>& criticalStrain,
                                const std::vector<double>& criticalRotation) {
   auto host = Kokkos::create_mirror_view(linkThreshold_);
   for (std::size_t i = 0; i < localLinks_.size(); ++i) {
-    host(i, 0) = criticalStrain[localLinks_[i]];
-    host(i, 1) = criticalRotation[localLinks_[i]];
+    host(i) = {criticalStrain[localLinks_[i]], criticalRotation[localLinks_[i]]};
   }
   Kokkos::deep_copy(linkThreshold_, host);
 }
@@ -386,31 +380,44 @@ void LinkSystem::gather(const Vector& d) const {
 
 namespace {
 
-/// Reads a link's six dofs and its section.
-KOKKOS_INLINE_FUNCTION void
-gatherLink(int k, const Kokkos::View<int* [2], DeviceType>& nodes,
-           const Kokkos::View<double* [6], DeviceType>& sections,
-           const Kokkos::View<const double**, Kokkos::LayoutLeft, DeviceType>& x, double d[6],
-           LinkSection& section) {
-  for (int a = 0; a < 2; ++a)
+/// The owned-and-ghost dofs of a gathered vector as one contiguous array.
+KOKKOS_INLINE_FUNCTION auto dofValues(const Vector& overlap) {
+  return Kokkos::subview(overlap.getLocalViewDevice(Tpetra::Access::ReadOnly), Kokkos::ALL(), 0);
+}
+
+/// Reads a link's six dofs from the gathered dofs x.
+template <class Dofs>
+KOKKOS_INLINE_FUNCTION void gatherDofs(const LinkEnds& ends, const Dofs& x, double d[6]) {
+  const int first = 3 * ends.first, second = 3 * ends.second;
+  d[0] = x(first);
+  d[1] = x(first + 1);
+  d[2] = x(first + 2);
+  d[3] = x(second);
+  d[4] = x(second + 1);
+  d[5] = x(second + 2);
+}
+
+/// Adds a link's six force components to the rows of its owned nodes.
+template <class Force>
+KOKKOS_INLINE_FUNCTION void scatterForce(const LinkEnds& ends, int numOwned, const double local[6],
+                                         const Force& f) {
+  for (int a = 0; a < 2; ++a) {
+    const int node = ends[a];
+    if (node >= numOwned)
+      continue;
     for (int i = 0; i < 3; ++i)
-      d[3 * a + i] = x(3 * nodes(k, a) + i, 0);
-  section = {sections(k, 0), sections(k, 1), sections(k, 2),
-             sections(k, 3), sections(k, 4), sections(k, 5)};
+      Kokkos::atomic_add(&f(3 * node + i), local[3 * a + i]);
+  }
 }
 
 } // namespace
 
-Kokkos::View<const double* [2], DeviceType> LinkSystem::nodeHalfAngles(
-    const Kokkos::View<const double**, Kokkos::LayoutLeft, DeviceType>& x) const {
+Kokkos::View<const HalfAngle*, DeviceType> LinkSystem::nodeHalfAngles(const Vector& overlap) const {
   const auto halves = halfAngles_;
+  const auto x = dofValues(overlap);
   Kokkos::parallel_for(
       "node half angles", Kokkos::RangePolicy<ExecutionSpace>(0, halves.extent(0)),
-      KOKKOS_LAMBDA(const int i) {
-        const HalfAngle h = halfAngle(x(3 * i + 2, 0));
-        halves(i, 0) = h.cosineMinusOne;
-        halves(i, 1) = h.sine;
-      });
+      KOKKOS_LAMBDA(const int i) { halves(i) = halfAngle(x(3 * i + 2)); });
   return halves;
 }
 
@@ -418,43 +425,70 @@ MPI_Comm LinkSystem::mpiComm() const {
   return *Teuchos::rcp_dynamic_cast<const Teuchos::MpiComm<int>>(comm_, true)->getRawMpiComm();
 }
 
-double LinkSystem::internalForce(const Vector& d, Vector& force) const {
-  TimedScope timed(runTimes_, RunTimes::Forces);
+double LinkSystem::explicitLinkForces(const Vector& d, Vector& force, bool check) const {
   gather(d);
   force.putScalar(0.0);
   const auto nodes = linkNodes_;
   const auto sections = linkSection_;
-  const auto intact = linkIntact_;
-  const auto counts = linkCountsEnergy_;
+  const auto states = linkState_;
+  const auto thresholds = linkThreshold_;
   const int numOwned = numOwnedNodes_;
-  double energy = 0.0;
-  {
-    const auto x = overlapDisplacement_->getLocalViewDevice(Tpetra::Access::ReadOnly);
-    const auto f = force.getLocalViewDevice(Tpetra::Access::ReadWrite);
-    const auto halves = nodeHalfAngles(x);
+  const auto halves = nodeHalfAngles(*overlapDisplacement_);
+  const auto x = dofValues(*overlapDisplacement_);
+  const auto f =
+      Kokkos::subview(force.getLocalViewDevice(Tpetra::Access::ReadWrite), Kokkos::ALL(), 0);
+  // Links that reach P >= 1 take a slot of failureList_; when there are more of them than
+  // slots, the pass runs again with room for all (rare: a step breaks few links).
+  for (;;) {
+    const auto list = failureList_;
+    const auto count = failureCount_;
+    const int capacity = static_cast<int>(list.extent(0));
+    Kokkos::deep_copy(count, 0);
+    double energy = 0.0;
     Kokkos::parallel_reduce(
-        "link forces", Kokkos::RangePolicy<ExecutionSpace>(0, nodes.extent(0)),
+        check ? "link forces and fracture criterion" : "link forces",
+        Kokkos::RangePolicy<ExecutionSpace>(0, nodes.extent(0)),
         KOKKOS_LAMBDA(const int k, double& sum) {
-          if (!intact(k))
+          const unsigned char state = states(k);
+          if (!(state & kIntact))
             return;
+          const LinkEnds ends = nodes(k);
           double dofs[6], local[6];
-          LinkSection section;
-          gatherLink(k, nodes, sections, x, dofs, section);
-          const HalfAngle first{halves(nodes(k, 0), 0), halves(nodes(k, 0), 1)},
-              second{halves(nodes(k, 1), 0), halves(nodes(k, 1), 1)};
-          const double w = linkForce(section, dofs, first, second, local);
-          if (counts(k))
+          gatherDofs(ends, x, dofs);
+          LinkStrains strains;
+          const double w = linkForce(sections(k), dofs, halves(ends.first), halves(ends.second),
+                                     local, check ? &strains : nullptr);
+          if (state & kCountsEnergy) {
             sum += w;
-          for (int a = 0; a < 2; ++a) {
-            const int node = nodes(k, a);
-            if (node >= numOwned)
-              continue;
-            for (int i = 0; i < 3; ++i)
-              Kokkos::atomic_add(&f(3 * node + i, 0), local[3 * a + i]);
+            const LinkThresholds threshold = thresholds(k);
+            if (check && fractureIndexMayReachOne(strains, dofs[2], dofs[5], threshold.strain,
+                                                  threshold.rotation)) {
+              const double index =
+                  fractureIndex(strains, dofs[2], dofs[5], threshold.strain, threshold.rotation);
+              if (index >= 1.0) {
+                const int slot = Kokkos::atomic_fetch_add(&count(), 1);
+                if (slot < capacity)
+                  list(slot) = {k, index, w};
+              }
+            }
           }
+          scatterForce(ends, numOwned, local, f);
         },
         energy);
+    if (!check)
+      return energy;
+    int found = 0;
+    Kokkos::deep_copy(found, count);
+    if (found <= capacity)
+      return energy;
+    failureList_ = Kokkos::View<Failure*, DeviceType>("failing links", 2 * found);
+    force.putScalar(0.0);
   }
+}
+
+double LinkSystem::internalForce(const Vector& d, Vector& force) const {
+  TimedScope timed(runTimes_, RunTimes::Forces);
+  const double energy = explicitLinkForces(d, force, false);
   addContact(d, force, nullptr);
   double total = 0.0;
   Teuchos::reduceAll(*comm_, Teuchos::REDUCE_SUM, 1, &energy, &total);
@@ -470,60 +504,10 @@ double LinkSystem::internalForceCheckingFracture(const Vector& d, Vector& force,
 }
 
 double LinkSystem::linkForceCheckingFracture(const Vector& d, Vector& force, int& failures) const {
-  gather(d);
-  force.putScalar(0.0);
-  const auto nodes = linkNodes_;
-  const auto sections = linkSection_;
-  const auto intact = linkIntact_;
-  const auto counts = linkCountsEnergy_;
-  const auto thresholds = linkThreshold_;
-  if (failureIndex_.extent(0) != nodes.extent(0)) {
-    failureIndex_ = Kokkos::View<double*, DeviceType>("fracture index", nodes.extent(0));
-    failureEnergy_ = Kokkos::View<double*, DeviceType>("fracture energy", nodes.extent(0));
-  }
-  const auto index = failureIndex_;
-  const auto linkEnergyAt = failureEnergy_;
-  const int numOwned = numOwnedNodes_;
-  double sums[2] = {0.0, 0.0}; // stored energy, failing links
-  {
-    const auto x = overlapDisplacement_->getLocalViewDevice(Tpetra::Access::ReadOnly);
-    const auto f = force.getLocalViewDevice(Tpetra::Access::ReadWrite);
-    const auto halves = nodeHalfAngles(x);
-    double energy = 0.0;
-    int failing = 0;
-    Kokkos::parallel_reduce(
-        "link forces and fracture criterion",
-        Kokkos::RangePolicy<ExecutionSpace>(0, nodes.extent(0)),
-        KOKKOS_LAMBDA(const int k, double& sum, int& count) {
-          index(k) = 0.0;
-          if (!intact(k))
-            return;
-          double dofs[6], local[6];
-          LinkSection section;
-          gatherLink(k, nodes, sections, x, dofs, section);
-          const HalfAngle first{halves(nodes(k, 0), 0), halves(nodes(k, 0), 1)},
-              second{halves(nodes(k, 1), 0), halves(nodes(k, 1), 1)};
-          LinkStrains strains;
-          const double w = linkForce(section, dofs, first, second, local, &strains);
-          if (counts(k)) {
-            sum += w;
-            index(k) = fractureIndex(strains, dofs[2], dofs[5], thresholds(k, 0), thresholds(k, 1));
-            linkEnergyAt(k) = w;
-            if (index(k) >= 1.0)
-              ++count;
-          }
-          for (int a = 0; a < 2; ++a) {
-            const int node = nodes(k, a);
-            if (node >= numOwned)
-              continue;
-            for (int i = 0; i < 3; ++i)
-              Kokkos::atomic_add(&f(3 * node + i, 0), local[3 * a + i]);
-          }
-        },
-        energy, failing);
-    sums[0] = energy;
-    sums[1] = failing;
-  }
+  double sums[2] = {explicitLinkForces(d, force, true), 0.0}; // stored energy, failing links
+  int found = 0;
+  Kokkos::deep_copy(found, failureCount_);
+  sums[1] = found;
   double total[2] = {0.0, 0.0};
   Teuchos::reduceAll(*comm_, Teuchos::REDUCE_SUM, 2, sums, total);
   failures = static_cast<int>(total[1]);
@@ -547,12 +531,12 @@ void LinkSystem::computeTangentOffsets(const CrsMatrix& tangent) const {
   for (std::size_t k = 0; k < nodes.extent(0); ++k)
     for (int a = 0; a < 2; ++a)
       for (int i = 0; i < 3; ++i) {
-        const int row = 3 * nodes(k, a) + i;
+        const int row = 3 * nodes(k)[a] + i;
         for (int b = 0; b < 2; ++b)
           for (int j = 0; j < 3; ++j) {
-            const int column = 3 * nodes(k, b) + j;
+            const int column = 3 * nodes(k)[b] + j;
             const bool skip =
-                nodes(k, a) >= numOwnedNodes_ || constrained(row) || constrained(column);
+                nodes(k)[a] >= numOwnedNodes_ || constrained(row) || constrained(column);
             offsetsHost(k, 6 * (3 * a + i) + 3 * b + j) = skip ? -1 : find(row, column);
           }
       }
@@ -585,33 +569,27 @@ double LinkSystem::internalForceAndTangent(const Vector& d, Vector& force,
   tangent.setAllToScalar(0.0);
   const auto nodes = linkNodes_;
   const auto sections = linkSection_;
-  const auto intact = linkIntact_;
-  const auto counts = linkCountsEnergy_;
+  const auto states = linkState_;
   const auto offsets = tangentOffset_;
   const int numOwned = numOwnedNodes_;
   double energy = 0.0;
   {
-    const auto x = overlapDisplacement_->getLocalViewDevice(Tpetra::Access::ReadOnly);
-    const auto f = force.getLocalViewDevice(Tpetra::Access::ReadWrite);
+    const auto x = dofValues(*overlapDisplacement_);
+    const auto f =
+        Kokkos::subview(force.getLocalViewDevice(Tpetra::Access::ReadWrite), Kokkos::ALL(), 0);
     const auto values = tangent.getLocalMatrixDevice().values;
     Kokkos::parallel_reduce(
         "link forces and tangents", Kokkos::RangePolicy<ExecutionSpace>(0, nodes.extent(0)),
         KOKKOS_LAMBDA(const int k, double& sum) {
-          if (!intact(k))
+          const unsigned char state = states(k);
+          if (!(state & kIntact))
             return;
           double dofs[6], local[6], stiffness[36];
-          LinkSection section;
-          gatherLink(k, nodes, sections, x, dofs, section);
-          const double w = linkForceAndTangent(section, dofs, local, stiffness);
-          if (counts(k))
+          gatherDofs(nodes(k), x, dofs);
+          const double w = linkForceAndTangent(sections(k), dofs, local, stiffness);
+          if (state & kCountsEnergy)
             sum += w;
-          for (int a = 0; a < 2; ++a) {
-            const int node = nodes(k, a);
-            if (node >= numOwned)
-              continue;
-            for (int i = 0; i < 3; ++i)
-              Kokkos::atomic_add(&f(3 * node + i, 0), local[3 * a + i]);
-          }
+          scatterForce(nodes(k), numOwned, local, f);
           for (int e = 0; e < 36; ++e)
             if (offsets(k, e) >= 0)
               Kokkos::atomic_add(&values(offsets(k, e)), stiffness[e]);
@@ -644,14 +622,15 @@ void LinkSystem::stressAveragedForce(const Vector& dOld, const Vector& dNew, dou
   }
   const auto nodes = linkNodes_;
   const auto sections = linkSection_;
-  const auto intact = linkIntact_;
+  const auto states = linkState_;
   const auto offsets = tangentOffset_;
   const int numOwned = numOwnedNodes_;
   const bool withTangent = tangent != nullptr;
   {
-    const auto x = overlapDisplacement_->getLocalViewDevice(Tpetra::Access::ReadOnly);
-    const auto xOld = overlapPrevious_->getLocalViewDevice(Tpetra::Access::ReadOnly);
-    const auto f = force.getLocalViewDevice(Tpetra::Access::ReadWrite);
+    const auto x = dofValues(*overlapDisplacement_);
+    const auto xOld = dofValues(*overlapPrevious_);
+    const auto f =
+        Kokkos::subview(force.getLocalViewDevice(Tpetra::Access::ReadWrite), Kokkos::ALL(), 0);
     decltype(tangent->getLocalMatrixDevice().values) values;
     if (withTangent)
       values = tangent->getLocalMatrixDevice().values;
@@ -659,23 +638,19 @@ void LinkSystem::stressAveragedForce(const Vector& dOld, const Vector& dNew, dou
     Kokkos::parallel_for(
         "stress-averaged link forces", Kokkos::RangePolicy<ExecutionSpace>(0, nodes.extent(0)),
         KOKKOS_LAMBDA(const int k) {
-          if (!intact(k))
+          if (!(states(k) & kIntact))
             return;
           double dofs[6], old[6];
-          LinkSection section;
-          gatherLink(k, nodes, sections, x, dofs, section);
-          gatherLink(k, nodes, sections, xOld, old, section);
+          gatherDofs(nodes(k), x, dofs);
+          gatherDofs(nodes(k), xOld, old);
           Fad dNewFad[6], local[6];
           for (int i = 0; i < 6; ++i)
             dNewFad[i] = Fad(6, i, dofs[i]);
-          fracsim::stressAveragedForce(section, old, dNewFad, alpha1, local);
-          for (int a = 0; a < 2; ++a) {
-            const int node = nodes(k, a);
-            if (node >= numOwned)
-              continue;
-            for (int i = 0; i < 3; ++i)
-              Kokkos::atomic_add(&f(3 * node + i, 0), local[3 * a + i].val());
-          }
+          fracsim::stressAveragedForce(sections(k), old, dNewFad, alpha1, local);
+          double forces[6];
+          for (int i = 0; i < 6; ++i)
+            forces[i] = local[i].val();
+          scatterForce(nodes(k), numOwned, forces, f);
           if (!withTangent)
             return;
           for (int i = 0; i < 6; ++i)
@@ -704,6 +679,8 @@ std::vector<LinkSystem::Failure> LinkSystem::findFailures(const Vector& d) const
   // The criterion lives in one kernel, the force pass; the implicit schemes that call this once
   // per converged step do not mind the forces it also computes.
   int failures = 0;
+  if (scratchForce_ == Teuchos::null)
+    scratchForce_ = Teuchos::rcp(new Vector(ownedMap_));
   linkForceCheckingFracture(d, *scratchForce_, failures);
   if (failures == 0)
     return {};
@@ -711,14 +688,13 @@ std::vector<LinkSystem::Failure> LinkSystem::findFailures(const Vector& d) const
 }
 
 std::vector<LinkSystem::Failure> LinkSystem::collectFailures() const {
-  const auto index = failureIndex_;
-  const auto energy = failureEnergy_;
-  const auto indexHost = Kokkos::create_mirror_view_and_copy(Kokkos::HostSpace(), index);
-  const auto energyHost = Kokkos::create_mirror_view_and_copy(Kokkos::HostSpace(), energy);
+  int found = 0;
+  Kokkos::deep_copy(found, failureCount_);
+  const auto list = Kokkos::create_mirror_view_and_copy(Kokkos::HostSpace(), failureList_);
   std::vector<double> local; // (link, index, energy) triples of this rank's failures
-  for (std::size_t i = 0; i < localLinks_.size(); ++i)
-    if (indexHost(i) >= 1.0)
-      local.insert(local.end(), {static_cast<double>(localLinks_[i]), indexHost(i), energyHost(i)});
+  for (int i = 0; i < found; ++i)
+    local.insert(local.end(),
+                 {static_cast<double>(localLinks_[list(i).link]), list(i).index, list(i).energy});
   const auto all = allGatherConcatenated(local, mpiComm());
   std::vector<Failure> failures;
   for (std::size_t i = 0; i + 2 < all.size(); i += 3)
@@ -775,22 +751,20 @@ double LinkSystem::stressAveragedDissipation(const Vector& dOld, const Vector& d
   overlapPrevious_->doImport(dOld, *importer_, Tpetra::INSERT);
   const auto nodes = linkNodes_;
   const auto sections = linkSection_;
-  const auto intact = linkIntact_;
-  const auto counts = linkCountsEnergy_;
+  const auto states = linkState_;
   double dissipation = 0.0;
   {
-    const auto x = overlapDisplacement_->getLocalViewDevice(Tpetra::Access::ReadOnly);
-    const auto xOld = overlapPrevious_->getLocalViewDevice(Tpetra::Access::ReadOnly);
+    const auto x = dofValues(*overlapDisplacement_);
+    const auto xOld = dofValues(*overlapPrevious_);
     Kokkos::parallel_reduce(
         "stress-averaged dissipation", Kokkos::RangePolicy<ExecutionSpace>(0, nodes.extent(0)),
         KOKKOS_LAMBDA(const int k, double& sum) {
-          if (!intact(k) || !counts(k))
+          if (states(k) != (kIntact | kCountsEnergy))
             return;
           double dofs[6], old[6];
-          LinkSection section;
-          gatherLink(k, nodes, sections, x, dofs, section);
-          gatherLink(k, nodes, sections, xOld, old, section);
-          sum += fracsim::stressAveragedDissipation(section, old, dofs, alpha1);
+          gatherDofs(nodes(k), x, dofs);
+          gatherDofs(nodes(k), xOld, old);
+          sum += fracsim::stressAveragedDissipation(sections(k), old, dofs, alpha1);
         },
         dissipation);
   }

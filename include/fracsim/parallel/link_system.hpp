@@ -12,6 +12,7 @@
 #include "fracsim/parallel/tpetra_types.hpp"
 #include "fracsim/physics/contact.hpp"
 #include "fracsim/physics/material.hpp"
+#include "fracsim/physics/reissner_link.hpp"
 
 #include <Kokkos_Core.hpp>
 #include <mpi.h>
@@ -31,6 +32,20 @@ std::vector<double> hostCopy(const Vector& vector);
 
 class ContactSystem;
 class RunTimes;
+
+/// The local indices of a link's two nodes.
+struct LinkEnds {
+  int first = 0;
+  int second = 0;
+  /// Node a (0 or 1) of the link.
+  KOKKOS_INLINE_FUNCTION int operator[](int a) const { return a == 0 ? first : second; }
+};
+
+/// The fracture thresholds of one link.
+struct LinkThresholds {
+  double strain = 0.0;   ///< eps_cr [-]
+  double rotation = 0.0; ///< psi_cr [rad]
+};
 
 /// Distributed links of one lattice and the kernels over them, and the contact between cells
 /// they do not link (parallel/contact_system.hpp), which every force below includes once
@@ -175,6 +190,9 @@ private:
   /// entries of rows not owned here and of constrained rows or columns).
   void computeTangentOffsets(const CrsMatrix& tangent) const;
 
+  static constexpr unsigned char kIntact = 1;       ///< linkState_ bit: the link carries force
+  static constexpr unsigned char kCountsEnergy = 2; ///< linkState_ bit: this rank owns the link
+
   const Lattice& lattice_;
   std::vector<int> owner_;
   RunTimes* runTimes_ = nullptr;
@@ -187,17 +205,16 @@ private:
   Teuchos::RCP<const Import> importer_;
   mutable Teuchos::RCP<const CrsGraph> graph_; ///< built on first use (buildGraph)
   Teuchos::RCP<Vector> overlapDisplacement_, overlapPrevious_;
-  Teuchos::RCP<Vector> scratchForce_; ///< findFailures' unused forces
+  mutable Teuchos::RCP<Vector> scratchForce_; ///< findFailures' unused forces, made on first use
   std::vector<int> ownedNodes_, localNodes_, localLinks_, ownedLinks_;
   int numOwnedNodes_ = 0;
   double typicalStiffness_ = 0.0;
 
-  Kokkos::View<int* [2], DeviceType> linkNodes_;        ///< local node indices of each local link
-  Kokkos::View<double* [6], DeviceType> linkSection_;   ///< l, e_x, e_y, EA, GA_s, EI
-  Kokkos::View<int*, DeviceType> linkIntact_;           ///< 1 intact, 0 broken
-  Kokkos::View<double* [2], DeviceType> linkThreshold_; ///< eps_cr, psi_cr per local link
-  Kokkos::View<int*, DeviceType> linkCountsEnergy_;     ///< 1 when this rank owns the link
-  Kokkos::View<int*, DeviceType> dofConstrained_;       ///< per overlap dof
+  Kokkos::View<LinkEnds*, DeviceType> linkNodes_;           ///< local node indices per link
+  Kokkos::View<LinkSection*, DeviceType> linkSection_;      ///< reference geometry, stiffness
+  Kokkos::View<unsigned char*, DeviceType> linkState_;      ///< kIntact | kCountsEnergy bits
+  Kokkos::View<LinkThresholds*, DeviceType> linkThreshold_; ///< eps_cr, psi_cr per link
+  Kokkos::View<int*, DeviceType> dofConstrained_;           ///< per overlap dof
   Kokkos::View<int*, DeviceType> ownedConstrainedDofs_; ///< local rows of constrained owned dofs
   double constrainedDiagonal_ = 1.0;
   /// Per local link, the value offsets of its 6 x 6 block (row-major); built on the first
@@ -207,13 +224,19 @@ private:
   mutable Kokkos::View<int*, DeviceType>
       ownedDiagonalOffset_; ///< of every owned dof, -1 when constrained
   mutable bool tangentOffsetsValid_ = false;
-  /// Fracture index and energy per local link, reused by every findFailures call.
-  mutable Kokkos::View<double*, DeviceType> failureIndex_, failureEnergy_;
+  /// The failing links of the last fracture-checking force pass (local link index in `link`),
+  /// in the order the kernel found them, and how many there were (may exceed the capacity: the
+  /// pass is then run again with room for all).
+  mutable Kokkos::View<Failure*, DeviceType> failureList_;
+  mutable Kokkos::View<int, DeviceType> failureCount_;
   /// cos(psi/2) - 1 and sin(psi/2) per local node, refreshed by every force evaluation.
-  Kokkos::View<double* [2], DeviceType> halfAngles_;
-  /// Fills halfAngles_ from the gathered displacements x and returns it.
-  Kokkos::View<const double* [2], DeviceType>
-  nodeHalfAngles(const Kokkos::View<const double**, Kokkos::LayoutLeft, DeviceType>& x) const;
+  Kokkos::View<HalfAngle*, DeviceType> halfAngles_;
+  /// Fills halfAngles_ from a gathered (owned and ghost) displacement vector and returns it.
+  Kokkos::View<const HalfAngle*, DeviceType> nodeHalfAngles(const Vector& overlap) const;
+  /// The explicit force pass of internalForce() and internalForceCheckingFracture() over the
+  /// links (no contact); returns this rank's share of the stored energy and, when `check`,
+  /// fills failureList_ (collective only through the caller).
+  double explicitLinkForces(const Vector& d, Vector& force, bool check) const;
 };
 
 } // namespace fracsim

@@ -38,6 +38,21 @@ KOKKOS_INLINE_FUNCTION double fractureIndex(const LinkStrains& e, double psi1, d
   return tension * tension + std::fabs(psi1 - psi2) / criticalRotation;
 }
 
+/// False only when P_ij < 0.99 for certain, decided without fractureIndex()'s square root and
+/// divisions (which then need not run): with q = lambda^2 - 1 = 2 Sigma + Sigma^2 + Gamma^2,
+/// eps <= 0 when q <= 0 and eps = q / (lambda + 1) < q / 2 otherwise, so
+/// P < (q / (2 eps_cr))^2 + |psi_i - psi_j| / psi_cr, compared times eps_cr^2 psi_cr; the 1 %
+/// margin is far above the rounding of either side. Not finite strains say true.
+KOKKOS_INLINE_FUNCTION bool fractureIndexMayReachOne(const LinkStrains& e, double psi1, double psi2,
+                                                     double criticalStrain,
+                                                     double criticalRotation) {
+  const double q = e.axial * (2.0 + e.axial) + e.shear * e.shear;
+  const double halfQ = q <= 0.0 ? 0.0 : 0.5 * q;
+  const double strainSquared = criticalStrain * criticalStrain;
+  const double bound = halfQ * halfQ * criticalRotation + std::fabs(psi1 - psi2) * strainSquared;
+  return !(bound < 0.99 * strainSquared * criticalRotation);
+}
+
 /// The thresholds eps_cr and psi_cr of every link: Gaussians truncated to positive values,
 /// drawn from (seed, link id) by a counter-based generator, so that they do not depend on the
 /// number of ranks or on the order of the links.
