@@ -14,3 +14,6 @@ target_link_libraries(time_step_benchmark PRIVATE fracsim_core benchmark::benchm
 
 add_executable(contact_benchmark contact_benchmark.cpp)
 target_link_libraries(contact_benchmark PRIVATE fracsim_core benchmark::benchmark fracsim_warnings)
+
+add_executable(output_benchmark output_benchmark.cpp)
+target_link_libraries(output_benchmark PRIVATE fracsim_core benchmark::benchmark fracsim_warnings)

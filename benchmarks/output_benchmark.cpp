@@ -1,0 +1,140 @@
+// HDF5 output bandwidth (io/field_writer.hpp) on Voronoi lattices of about 1e4 and 1e5 cells of
+// 2 mm, on however many MPI ranks it is started with, each rank writing its own rows with
+// parallel HDF5 as a run does. Figures per call, with the ranks working together:
+//   FieldsStep: one output step of fields.h5 (displacement, velocity, damage and broken flags,
+//     flushed) and the rewritten fields.xdmf; bytes_per_second is the growth of fields.h5 per
+//     step over the time of a step;
+//   FieldsLattice: a new fields.h5 with the lattice (cell polygons, nuclei, links, ids), which
+//     a run writes once.
+// Rates are over wall time (the file system works while the processes wait). The files go to a
+// scratch folder under the system's temporary directory, removed at the end.
+
+#include "fracsim/geometry/tessellation.hpp"
+#include "fracsim/io/field_writer.hpp"
+#include "fracsim/parallel/partition.hpp"
+
+#include "mpi_benchmark_main.hpp"
+#include <Tpetra_Core.hpp>
+
+#include <benchmark/benchmark.h>
+
+#include <cmath>
+#include <filesystem>
+#include <map>
+#include <memory>
+
+namespace fs = std::filesystem;
+using namespace fracsim;
+
+namespace {
+
+/// The scratch folder of the output files (the same path on every rank).
+fs::path scratchFolder() {
+  return fs::temp_directory_path() / "fracsim_output_benchmark";
+}
+
+/// A Voronoi lattice of about `cells` cells, split over the ranks, and one step of fields.
+struct Bench {
+  Lattice lattice;
+  std::vector<int> ownedNodes, ownedLinks;
+  FieldStep step;
+
+  explicit Bench(int cells) {
+    const double size = 0.002, height = size * std::sqrt(cells / 2.0);
+    const Box box{0.0, 0.0, 2.0 * height, height};
+    lattice = clippedVoronoi(randomNuclei(box, size, 0.5 * size, 1), box);
+    completeLattice(lattice, 0.1, 2400.0, false);
+    int rank = 0, ranks = 1;
+    MPI_Comm_rank(MPI_COMM_WORLD, &rank);
+    MPI_Comm_size(MPI_COMM_WORLD, &ranks);
+    const auto owner = coordinateBisection(lattice, ranks);
+    for (int n = 0; n < lattice.numNodes(); ++n)
+      if (owner[n] == rank)
+        ownedNodes.push_back(n);
+    for (int k = 0; k < lattice.numLinks(); ++k)
+      if (owner[lattice.linkNode1[k]] == rank)
+        ownedLinks.push_back(k);
+    // Values of a deforming lattice: no runs of equal numbers for the file system to like.
+    for (std::size_t i = 0; i < 3 * ownedNodes.size(); ++i) {
+      step.displacement.push_back(1e-6 * std::sin(0.37 * static_cast<double>(i)));
+      step.velocity.push_back(1e-2 * std::cos(0.11 * static_cast<double>(i)));
+    }
+    for (std::size_t i = 0; i < ownedNodes.size(); ++i)
+      step.damage.push_back(static_cast<double>(i % 7) / 7.0);
+    for (std::size_t k = 0; k < ownedLinks.size(); ++k)
+      step.linkBroken.push_back(k % 11 == 0 ? 1 : 0);
+  }
+
+  /// A writer of new files in the scratch folder (collective).
+  std::unique_ptr<FieldWriter> newWriter() const {
+    int rank = 0;
+    MPI_Comm_rank(MPI_COMM_WORLD, &rank);
+    if (rank == 0)
+      fs::create_directories(scratchFolder());
+    MPI_Barrier(MPI_COMM_WORLD);
+    return std::make_unique<FieldWriter>(MPI_COMM_WORLD, (scratchFolder() / "fields.h5").string(),
+                                         (scratchFolder() / "fields.xdmf").string(), lattice,
+                                         ownedNodes, ownedLinks);
+  }
+};
+
+std::map<int, std::unique_ptr<Bench>> cache;
+
+Bench& bench(int cells) {
+  auto& slot = cache[cells];
+  if (!slot)
+    slot = std::make_unique<Bench>(cells);
+  return *slot;
+}
+
+void FieldsStep(benchmark::State& state) {
+  Bench& b = bench(static_cast<int>(state.range(0)));
+  auto writer = b.newWriter();
+  const fs::path file = scratchFolder() / "fields.h5";
+  writer->write(b.step); // the first step creates the groups' layout
+  const auto before = fs::file_size(file);
+  writer->write(b.step);
+  const double bytesPerStep = static_cast<double>(fs::file_size(file) - before);
+  for (auto _ : state) {
+    writer->write(b.step);
+    MPI_Barrier(MPI_COMM_WORLD);
+  }
+  state.counters["cells"] = b.lattice.numNodes();
+  state.counters["bytes_per_step"] = bytesPerStep;
+  state.counters["bytes_per_second"] =
+      benchmark::Counter(bytesPerStep, benchmark::Counter::kIsIterationInvariantRate);
+}
+
+void FieldsLattice(benchmark::State& state) {
+  Bench& b = bench(static_cast<int>(state.range(0)));
+  std::uintmax_t bytes = 0;
+  for (auto _ : state) {
+    auto writer = b.newWriter();
+    writer.reset(); // closes the file
+    MPI_Barrier(MPI_COMM_WORLD);
+    bytes = fs::file_size(scratchFolder() / "fields.h5");
+  }
+  state.counters["cells"] = b.lattice.numNodes();
+  state.counters["bytes"] = static_cast<double>(bytes);
+  state.counters["bytes_per_second"] =
+      benchmark::Counter(static_cast<double>(bytes), benchmark::Counter::kIsIterationInvariantRate);
+}
+
+BENCHMARK(FieldsStep)->Arg(10000)->Iterations(100)->UseRealTime()->Unit(benchmark::kMillisecond);
+BENCHMARK(FieldsStep)->Arg(100000)->Iterations(20)->UseRealTime()->Unit(benchmark::kMillisecond);
+BENCHMARK(FieldsLattice)->Arg(10000)->Iterations(10)->UseRealTime()->Unit(benchmark::kMillisecond);
+BENCHMARK(FieldsLattice)->Arg(100000)->Iterations(3)->UseRealTime()->Unit(benchmark::kMillisecond);
+
+} // namespace
+
+int main(int argc, char** argv) {
+  Tpetra::ScopeGuard tpetra(&argc, &argv);
+  fracsim::benchmarks::runOnAllRanks(argc, argv);
+  cache.clear();
+  MPI_Barrier(MPI_COMM_WORLD);
+  int rank = 0;
+  MPI_Comm_rank(MPI_COMM_WORLD, &rank);
+  if (rank == 0)
+    fs::remove_all(scratchFolder());
+  return 0;
+}
