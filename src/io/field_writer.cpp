@@ -4,6 +4,7 @@
 
 #include <hdf5.h>
 
+#include <algorithm>
 #include <cmath>
 #include <cstdio>
 #include <filesystem>
@@ -33,59 +34,94 @@ hid_t checked(hid_t id, const char* what) {
   return id;
 }
 
-/// The offset of this rank's block and the global count, from the local counts.
-std::pair<long long, long long> blockOf(MPI_Comm comm, long long local) {
-  long long offset = 0, total = 0;
-  MPI_Exscan(&local, &offset, 1, MPI_LONG_LONG, MPI_SUM, comm);
-  int rank = 0;
-  MPI_Comm_rank(comm, &rank);
-  if (rank == 0)
-    offset = 0;
-  MPI_Allreduce(&local, &total, 1, MPI_LONG_LONG, MPI_SUM, comm);
-  return {offset, total};
-}
-
-/// A rank's rows [offset, offset + rows) of a dataset of `total` rows and `columns` columns.
+/// A rank's rows [offset, offset + rows) of a dataset of `total` rows, and the most rows any
+/// rank has.
 struct Block {
   long long offset = 0;
   long long rows = 0;
   long long total = 0;
+  long long largest = 0;
 };
 
-/// Writes a rank's rows of a new dataset, collectively.
-template <class T>
-void writeRows(hid_t group, const std::string& name, const std::vector<T>& data, int columns,
-               const Block& block) {
+/// This rank's block of a dataset from the local counts of rows (collective).
+Block blockOf(MPI_Comm comm, long long local) {
+  Block block;
+  block.rows = local;
+  MPI_Exscan(&local, &block.offset, 1, MPI_LONG_LONG, MPI_SUM, comm);
+  int rank = 0;
+  MPI_Comm_rank(comm, &rank);
+  if (rank == 0)
+    block.offset = 0;
+  MPI_Allreduce(&local, &block.total, 1, MPI_LONG_LONG, MPI_SUM, comm);
+  MPI_Allreduce(&local, &block.largest, 1, MPI_LONG_LONG, MPI_MAX, comm);
+  return block;
+}
+
+/// Rows per HDF5 write call: a step's buffers hold at most this many rows whatever the size of
+/// the lattice (a whole-field copy of the cells' vertices was the peak memory of a run).
+constexpr long long kRowsPerWrite = 16384;
+
+/// Writes a rank's rows of a new dataset collectively, kRowsPerWrite rows per call (every rank
+/// makes as many calls as the rank with the most rows): fill(first, count, values) puts this
+/// rank's rows [first, first + count) into values, count * columns of them.
+template <class T, class Fill>
+void writeRowsInPieces(hid_t group, const std::string& name, int columns, const Block& block,
+                       Fill&& fill) {
   const hsize_t fileDims[2] = {static_cast<hsize_t>(block.total), static_cast<hsize_t>(columns)};
   const int rank = columns > 1 ? 2 : 1;
   const hid_t fileSpace = checked(H5Screate_simple(rank, fileDims, nullptr), "create a dataspace");
   const hid_t dataset = checked(H5Dcreate2(group, name.c_str(), hdf5Type<T>(), fileSpace,
                                            H5P_DEFAULT, H5P_DEFAULT, H5P_DEFAULT),
                                 "create a dataset");
-  const hsize_t start[2] = {static_cast<hsize_t>(block.offset), 0};
-  const hsize_t count[2] = {static_cast<hsize_t>(block.rows), static_cast<hsize_t>(columns)};
-  const hsize_t memoryDims[2] = {std::max<hsize_t>(1, count[0]), count[1]};
-  const hid_t memorySpace =
-      checked(H5Screate_simple(rank, memoryDims, nullptr), "create a dataspace");
-  if (block.rows > 0) {
-    H5Sselect_hyperslab(fileSpace, H5S_SELECT_SET, start, nullptr, count, nullptr);
-  } else {
-    H5Sselect_none(fileSpace);
-    H5Sselect_none(memorySpace);
-  }
   const hid_t transfer = H5Pcreate(H5P_DATASET_XFER);
   H5Pset_dxpl_mpio(transfer, H5FD_MPIO_COLLECTIVE);
-  const T dummy{};
-  // An empty dataset (a lattice without links) has no storage to write to.
-  const herr_t status = block.total == 0 ? 0
-                                         : H5Dwrite(dataset, hdf5Type<T>(), memorySpace, fileSpace,
-                                                    transfer, data.empty() ? &dummy : data.data());
+  std::vector<T> values(static_cast<std::size_t>(
+      std::max<long long>(1, std::min(block.rows, kRowsPerWrite)) * columns));
+  // An empty dataset (a lattice without links) has no storage to write to: no calls.
+  const long long calls = (block.largest + kRowsPerWrite - 1) / kRowsPerWrite;
+  herr_t status = 0;
+  for (long long call = 0; call < calls; ++call) {
+    const long long first = call * kRowsPerWrite;
+    const long long count = std::clamp<long long>(block.rows - first, 0, kRowsPerWrite);
+    const hsize_t start[2] = {static_cast<hsize_t>(block.offset + first), 0};
+    const hsize_t extent[2] = {static_cast<hsize_t>(count), static_cast<hsize_t>(columns)};
+    const hsize_t memoryDims[2] = {std::max<hsize_t>(1, extent[0]), extent[1]};
+    const hid_t memorySpace =
+        checked(H5Screate_simple(rank, memoryDims, nullptr), "create a dataspace");
+    if (count > 0) {
+      H5Sselect_hyperslab(fileSpace, H5S_SELECT_SET, start, nullptr, extent, nullptr);
+      fill(first, count, values.data());
+    } else {
+      H5Sselect_none(fileSpace);
+      H5Sselect_none(memorySpace);
+    }
+    if (H5Dwrite(dataset, hdf5Type<T>(), memorySpace, fileSpace, transfer, values.data()) < 0)
+      status = -1;
+    H5Sclose(memorySpace);
+  }
   H5Pclose(transfer);
-  H5Sclose(memorySpace);
   H5Dclose(dataset);
   H5Sclose(fileSpace);
   if (status < 0)
     throw std::runtime_error("HDF5 failed to write dataset " + name);
+}
+
+/// Writes a rank's rows of a new dataset, held whole in `data`, collectively.
+template <class T>
+void writeRows(hid_t group, const std::string& name, const std::vector<T>& data, int columns,
+               const Block& block) {
+  writeRowsInPieces<T>(
+      group, name, columns, block, [&](long long first, long long count, T* values) {
+        std::copy(data.begin() + first * columns, data.begin() + (first + count) * columns, values);
+      });
+}
+
+/// The filler of writeRowsInPieces that sets each row i through row(i, values of row i).
+template <class T, class Row> auto rowsBy(int columns, Row row) {
+  return [columns, row](long long first, long long count, T* values) {
+    for (long long i = first; i < first + count; ++i, values += columns)
+      row(i, values);
+  };
 }
 
 std::string dataItem(const std::string& file, const std::string& dataset, long long rows,
@@ -150,37 +186,12 @@ FieldWriter::FieldWriter(MPI_Comm comm, const std::string& h5Path, const std::st
   for (std::size_t row = 0; row < allOwned.size(); ++row)
     rowOfNode[allOwned[row]] = static_cast<long long>(row);
 
-  auto [nodeOffset, nodeTotal] = blockOf(comm, localCount);
-  s.nodes = {nodeOffset, localCount, nodeTotal};
-  auto [linkOffset, linkTotal] = blockOf(comm, static_cast<long long>(ownedLinks.size()));
-  s.links = {linkOffset, static_cast<long long>(ownedLinks.size()), linkTotal};
-
-  // Static lattice data.
-  std::vector<long long> nodeId, linkId, linkRows, linkNodeIds;
-  std::vector<double> nucleus, area, mass, inertia;
-  for (int c : ownedNodes) {
-    nodeId.push_back(c);
-    nucleus.insert(nucleus.end(), {lattice.nucleus[c].x, lattice.nucleus[c].y, 0.0});
-    area.push_back(lattice.cellArea[c]);
-    mass.push_back(lattice.mass[c]);
-    inertia.push_back(lattice.rotaryInertia[c]);
-  }
-  std::vector<double> length, facet, orientation, linkArea, secondMoment;
-  for (int k : ownedLinks) {
-    linkId.push_back(k);
-    linkRows.insert(linkRows.end(),
-                    {rowOfNode[lattice.linkNode1[k]], rowOfNode[lattice.linkNode2[k]]});
-    linkNodeIds.insert(linkNodeIds.end(), {lattice.linkNode1[k], lattice.linkNode2[k]});
-    length.push_back(lattice.linkLength[k]);
-    facet.push_back(lattice.facetLength[k]);
-    orientation.push_back(lattice.linkOrientation[k]);
-    linkArea.push_back(lattice.linkArea[k]);
-    secondMoment.push_back(lattice.linkSecondMoment[k]);
-  }
+  s.nodes = blockOf(comm, localCount);
+  s.links = blockOf(comm, static_cast<long long>(ownedLinks.size()));
 
   // Cell polygons (or single points for File geometry) with their own vertex copies, so that
   // each cell moves rigidly and cracks open in the picture.
-  std::vector<double> vertex;
+  std::vector<long long> firstVertex{0}; // per owned cell, its first vertex row here
   long long localTopology = 0;
   for (int local = 0; local < localCount; ++local) {
     const int c = ownedNodes[local];
@@ -188,37 +199,19 @@ FieldWriter::FieldWriter(MPI_Comm comm, const std::string& h5Path, const std::st
     if (s.polygons) {
       for (auto v = lattice.polygonOffset[c]; v < lattice.polygonOffset[c + 1]; ++v) {
         const Point2& p = lattice.polygonVertex[v];
-        vertex.insert(vertex.end(), {p.x, p.y, 0.0});
         s.vertexOwner.push_back(local);
         s.vertexArm.push_back({p.x - centre.x, p.y - centre.y});
       }
       localTopology += 2 + lattice.numCellVertices(c);
     } else {
-      vertex.insert(vertex.end(), {centre.x, centre.y, 0.0});
       s.vertexOwner.push_back(local);
       s.vertexArm.push_back({0.0, 0.0});
       localTopology += 1;
     }
+    firstVertex.push_back(static_cast<long long>(s.vertexOwner.size()));
   }
-  auto [vertexOffset, vertexTotal] = blockOf(comm, static_cast<long long>(s.vertexOwner.size()));
-  s.vertices = {vertexOffset, static_cast<long long>(s.vertexOwner.size()), vertexTotal};
-  auto [topologyOffset, topologyTotal] = blockOf(comm, localTopology);
-  s.topology = {topologyOffset, localTopology, topologyTotal};
-  std::vector<long long> cellTopology;
-  cellTopology.reserve(static_cast<std::size_t>(localTopology));
-  long long nextVertex = vertexOffset;
-  for (int local = 0; local < localCount; ++local) {
-    const int c = ownedNodes[local];
-    if (s.polygons) {
-      const int count = lattice.numCellVertices(c);
-      cellTopology.push_back(3); // XDMF mixed-topology code of a polygon, then its vertex count
-      cellTopology.push_back(count);
-      for (int v = 0; v < count; ++v)
-        cellTopology.push_back(nextVertex++);
-    } else {
-      cellTopology.push_back(nextVertex++);
-    }
-  }
+  s.vertices = blockOf(comm, static_cast<long long>(s.vertexOwner.size()));
+  s.topology = blockOf(comm, localTopology);
 
   const hid_t access = H5Pcreate(H5P_FILE_ACCESS);
   H5Pset_fapl_mpio(access, comm, MPI_INFO_NULL);
@@ -228,21 +221,77 @@ FieldWriter::FieldWriter(MPI_Comm comm, const std::string& h5Path, const std::st
     throw InputError("cannot create '" + h5Path + "'");
   const hid_t group = checked(H5Gcreate2(s.file, "lattice", H5P_DEFAULT, H5P_DEFAULT, H5P_DEFAULT),
                               "create group /lattice");
-  writeRows(group, "node_id", nodeId, 1, s.nodes);
-  writeRows(group, "nucleus", nucleus, 3, s.nodes);
-  writeRows(group, "cell_area", area, 1, s.nodes);
-  writeRows(group, "mass", mass, 1, s.nodes);
-  writeRows(group, "rotary_inertia", inertia, 1, s.nodes);
-  writeRows(group, "vertex", vertex, 3, s.vertices);
-  writeRows(group, "cell_topology", cellTopology, 1, s.topology);
-  writeRows(group, "link_id", linkId, 1, s.links);
-  writeRows(group, "link_rows", linkRows, 2, s.links);
-  writeRows(group, "link_nodes", linkNodeIds, 2, s.links);
-  writeRows(group, "link_length", length, 1, s.links);
-  writeRows(group, "facet_length", facet, 1, s.links);
-  writeRows(group, "link_orientation", orientation, 1, s.links);
-  writeRows(group, "link_area", linkArea, 1, s.links);
-  writeRows(group, "link_second_moment", secondMoment, 1, s.links);
+  // Written a piece at a time straight from the lattice: whole copies of these were the peak
+  // memory of a run.
+  using Ids = long long;
+  const auto node = [&](long long i) { return ownedNodes[static_cast<std::size_t>(i)]; };
+  const auto link = [&](long long i) { return ownedLinks[static_cast<std::size_t>(i)]; };
+  auto nodeValue = [&](const std::vector<double>& field) {
+    return rowsBy<double>(1, [&field, node](long long i, double* row) { row[0] = field[node(i)]; });
+  };
+  auto linkValue = [&](const std::vector<double>& field) {
+    return rowsBy<double>(1, [&field, link](long long i, double* row) { row[0] = field[link(i)]; });
+  };
+  writeRowsInPieces<Ids>(group, "node_id", 1, s.nodes,
+                         rowsBy<Ids>(1, [&](long long i, Ids* row) { row[0] = node(i); }));
+  writeRowsInPieces<double>(group, "nucleus", 3, s.nodes,
+                            rowsBy<double>(3, [&](long long i, double* row) {
+                              const Point2& p = lattice.nucleus[node(i)];
+                              row[0] = p.x;
+                              row[1] = p.y;
+                              row[2] = 0.0;
+                            }));
+  writeRowsInPieces<double>(group, "cell_area", 1, s.nodes, nodeValue(lattice.cellArea));
+  writeRowsInPieces<double>(group, "mass", 1, s.nodes, nodeValue(lattice.mass));
+  writeRowsInPieces<double>(group, "rotary_inertia", 1, s.nodes, nodeValue(lattice.rotaryInertia));
+  writeRowsInPieces<double>(
+      group, "vertex", 3, s.vertices, rowsBy<double>(3, [&](long long v, double* row) {
+        const std::size_t local = static_cast<std::size_t>(s.vertexOwner[v]);
+        const int c = ownedNodes[local];
+        const Point2& p =
+            s.polygons ? lattice.polygonVertex[lattice.polygonOffset[c] + v - firstVertex[local]]
+                       : lattice.nucleus[c];
+        row[0] = p.x;
+        row[1] = p.y;
+        row[2] = 0.0;
+      }));
+  // XDMF's mixed topology, cell after cell: 3 (a polygon), its vertex count, its vertex rows;
+  // or the vertex row of each point. Pieces come in order, so a cursor walks the cells.
+  std::size_t cell = 0;
+  int position = 0;
+  writeRowsInPieces<Ids>(
+      group, "cell_topology", 1, s.topology, [&](long long, long long count, Ids* values) {
+        for (long long e = 0; e < count; ++e) {
+          const long long first = s.vertices.offset + firstVertex[cell];
+          const int vertices = static_cast<int>(firstVertex[cell + 1] - firstVertex[cell]);
+          if (!s.polygons)
+            values[e] = first;
+          else
+            values[e] = position == 0 ? 3 : position == 1 ? vertices : first + position - 2;
+          if (++position == (s.polygons ? vertices + 2 : 1)) {
+            position = 0;
+            ++cell;
+          }
+        }
+      });
+  writeRowsInPieces<Ids>(group, "link_id", 1, s.links,
+                         rowsBy<Ids>(1, [&](long long i, Ids* row) { row[0] = link(i); }));
+  writeRowsInPieces<Ids>(group, "link_rows", 2, s.links, rowsBy<Ids>(2, [&](long long i, Ids* row) {
+                           row[0] = rowOfNode[lattice.linkNode1[link(i)]];
+                           row[1] = rowOfNode[lattice.linkNode2[link(i)]];
+                         }));
+  writeRowsInPieces<Ids>(group, "link_nodes", 2, s.links,
+                         rowsBy<Ids>(2, [&](long long i, Ids* row) {
+                           row[0] = lattice.linkNode1[link(i)];
+                           row[1] = lattice.linkNode2[link(i)];
+                         }));
+  writeRowsInPieces<double>(group, "link_length", 1, s.links, linkValue(lattice.linkLength));
+  writeRowsInPieces<double>(group, "facet_length", 1, s.links, linkValue(lattice.facetLength));
+  writeRowsInPieces<double>(group, "link_orientation", 1, s.links,
+                            linkValue(lattice.linkOrientation));
+  writeRowsInPieces<double>(group, "link_area", 1, s.links, linkValue(lattice.linkArea));
+  writeRowsInPieces<double>(group, "link_second_moment", 1, s.links,
+                            linkValue(lattice.linkSecondMoment));
   const hid_t scalar = H5Screate(H5S_SCALAR);
   const hid_t attribute =
       H5Acreate2(group, "thickness", H5T_NATIVE_DOUBLE, scalar, H5P_DEFAULT, H5P_DEFAULT);
@@ -276,30 +325,41 @@ void FieldWriter::write(const FieldStep& step) {
   H5Aclose(attribute);
   H5Sclose(scalar);
 
-  std::vector<double> displacement(3 * n), rotation(n), velocity(3 * n), angular(n);
-  for (std::size_t c = 0; c < n; ++c) {
-    displacement[3 * c] = step.displacement[3 * c];
-    displacement[3 * c + 1] = step.displacement[3 * c + 1];
-    rotation[c] = step.displacement[3 * c + 2];
-    velocity[3 * c] = step.velocity[3 * c];
-    velocity[3 * c + 1] = step.velocity[3 * c + 1];
-    angular[c] = step.velocity[3 * c + 2];
-  }
-  // Vertices follow their cell rigidly: d = u + (R(psi) - I) r.
-  std::vector<double> vertexDisplacement(3 * s.vertexOwner.size());
-  for (std::size_t v = 0; v < s.vertexOwner.size(); ++v) {
-    const std::size_t c = static_cast<std::size_t>(s.vertexOwner[v]);
-    const double psi = rotation[c], co = std::cos(psi), si = std::sin(psi);
-    const Point2& r = s.vertexArm[v];
-    vertexDisplacement[3 * v] = displacement[3 * c] + (co - 1.0) * r.x - si * r.y;
-    vertexDisplacement[3 * v + 1] = displacement[3 * c + 1] + si * r.x + (co - 1.0) * r.y;
-  }
-  writeRows(group, "displacement", displacement, 3, s.nodes);
-  writeRows(group, "rotation", rotation, 1, s.nodes);
-  writeRows(group, "velocity", velocity, 3, s.nodes);
-  writeRows(group, "angular_velocity", angular, 1, s.nodes);
+  // Each field is written a piece at a time straight from the step (x, y, 0 for vectors).
+  auto nodeVector = [&](const std::vector<double>& field) {
+    return [&field](long long first, long long count, double* values) {
+      for (long long c = first; c < first + count; ++c, values += 3) {
+        values[0] = field[3 * c];
+        values[1] = field[3 * c + 1];
+        values[2] = 0.0;
+      }
+    };
+  };
+  auto nodeAngle = [&](const std::vector<double>& field) {
+    return [&field](long long first, long long count, double* values) {
+      for (long long c = first; c < first + count; ++c)
+        *values++ = field[3 * c + 2];
+    };
+  };
+  writeRowsInPieces<double>(group, "displacement", 3, s.nodes, nodeVector(step.displacement));
+  writeRowsInPieces<double>(group, "rotation", 1, s.nodes, nodeAngle(step.displacement));
+  writeRowsInPieces<double>(group, "velocity", 3, s.nodes, nodeVector(step.velocity));
+  writeRowsInPieces<double>(group, "angular_velocity", 1, s.nodes, nodeAngle(step.velocity));
   writeRows(group, "damage", step.damage, 1, s.nodes);
-  writeRows(group, "vertex_displacement", vertexDisplacement, 3, s.vertices);
+  // Vertices follow their cell rigidly: d = u + (R(psi) - I) r.
+  writeRowsInPieces<double>(group, "vertex_displacement", 3, s.vertices,
+                            [&](long long first, long long count, double* values) {
+                              for (long long v = first; v < first + count; ++v, values += 3) {
+                                const std::size_t c = static_cast<std::size_t>(s.vertexOwner[v]);
+                                const double psi = step.displacement[3 * c + 2], co = std::cos(psi),
+                                             si = std::sin(psi);
+                                const Point2& r = s.vertexArm[v];
+                                values[0] = step.displacement[3 * c] + (co - 1.0) * r.x - si * r.y;
+                                values[1] =
+                                    step.displacement[3 * c + 1] + si * r.x + (co - 1.0) * r.y;
+                                values[2] = 0.0;
+                              }
+                            });
   writeRows(group, "link_broken", step.linkBroken, 1, s.links);
   H5Gclose(group);
   H5Fflush(s.file, H5F_SCOPE_GLOBAL);
