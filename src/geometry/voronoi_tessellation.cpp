@@ -171,6 +171,12 @@ Lattice clippedVoronoi(const std::vector<Point2>& nuclei, const Box& domain) {
       lattice.facetLength.push_back(0.5 * (length + it->second));
     }
   }
+  // The lattice lives as long as the run: no room left over from growing its arrays.
+  lattice.polygonVertex.shrink_to_fit();
+  lattice.polygonOffset.shrink_to_fit();
+  lattice.linkNode1.shrink_to_fit();
+  lattice.linkNode2.shrink_to_fit();
+  lattice.facetLength.shrink_to_fit();
   return lattice;
 }
 

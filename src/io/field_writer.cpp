@@ -145,10 +145,10 @@ struct FieldWriter::Impl {
   std::string xdmfPath;
   bool polygons = false;
   Block nodes, links, vertices, topology;
+  const Lattice* lattice = nullptr;
   std::vector<int> ownedNodes;
-  /// Per owned vertex: its owner's local index and its position relative to the nucleus.
-  std::vector<int> vertexOwner;
-  std::vector<Point2> vertexArm;
+  /// Per owned cell, the row of its first vertex among this rank's vertices, and the end.
+  std::vector<long long> firstVertex;
   std::vector<double> times;
   std::streamoff xdmfBodyEnd = 0; ///< where the closing tags start in fields.xdmf
   std::string earlierGrids;       ///< the steps of the run a restart continues
@@ -157,6 +157,22 @@ struct FieldWriter::Impl {
   void appendXdmfStep();
   /// Appends `grids` to fields.xdmf (started with its header and earlierGrids when new).
   void writeXdmf(const std::string& grids);
+
+  /// Calls visit(vertex row, owned cell, its nucleus, the vertex) for this rank's vertex rows
+  /// [first, first + count): a cell's polygon vertices, or its nucleus without polygons.
+  template <class Visit> void forEachVertex(long long first, long long count, Visit&& visit) const {
+    std::size_t local = static_cast<std::size_t>(
+        std::upper_bound(firstVertex.begin(), firstVertex.end(), first) - firstVertex.begin() - 1);
+    for (long long v = first; v < first + count; ++v) {
+      while (v >= firstVertex[local + 1])
+        ++local;
+      const int c = ownedNodes[local];
+      const Point2& centre = lattice->nucleus[c];
+      visit(v, local, centre,
+            polygons ? lattice->polygonVertex[lattice->polygonOffset[c] + (v - firstVertex[local])]
+                     : centre);
+    }
+  }
 };
 
 FieldWriter::FieldWriter(MPI_Comm comm, const std::string& h5Path, const std::string& xdmfPath,
@@ -191,26 +207,17 @@ FieldWriter::FieldWriter(MPI_Comm comm, const std::string& h5Path, const std::st
 
   // Cell polygons (or single points for File geometry) with their own vertex copies, so that
   // each cell moves rigidly and cracks open in the picture.
-  std::vector<long long> firstVertex{0}; // per owned cell, its first vertex row here
+  s.lattice = &lattice;
+  auto& firstVertex = s.firstVertex;
+  firstVertex.reserve(ownedNodes.size() + 1);
+  firstVertex.push_back(0);
   long long localTopology = 0;
-  for (int local = 0; local < localCount; ++local) {
-    const int c = ownedNodes[local];
-    const Point2& centre = lattice.nucleus[c];
-    if (s.polygons) {
-      for (auto v = lattice.polygonOffset[c]; v < lattice.polygonOffset[c + 1]; ++v) {
-        const Point2& p = lattice.polygonVertex[v];
-        s.vertexOwner.push_back(local);
-        s.vertexArm.push_back({p.x - centre.x, p.y - centre.y});
-      }
-      localTopology += 2 + lattice.numCellVertices(c);
-    } else {
-      s.vertexOwner.push_back(local);
-      s.vertexArm.push_back({0.0, 0.0});
-      localTopology += 1;
-    }
-    firstVertex.push_back(static_cast<long long>(s.vertexOwner.size()));
+  for (int c : ownedNodes) {
+    const int vertices = s.polygons ? lattice.numCellVertices(c) : 1;
+    localTopology += s.polygons ? 2 + vertices : 1;
+    firstVertex.push_back(firstVertex.back() + vertices);
   }
-  s.vertices = blockOf(comm, static_cast<long long>(s.vertexOwner.size()));
+  s.vertices = blockOf(comm, firstVertex.back());
   s.topology = blockOf(comm, localTopology);
 
   const hid_t access = H5Pcreate(H5P_FILE_ACCESS);
@@ -245,16 +252,15 @@ FieldWriter::FieldWriter(MPI_Comm comm, const std::string& h5Path, const std::st
   writeRowsInPieces<double>(group, "mass", 1, s.nodes, nodeValue(lattice.mass));
   writeRowsInPieces<double>(group, "rotary_inertia", 1, s.nodes, nodeValue(lattice.rotaryInertia));
   writeRowsInPieces<double>(
-      group, "vertex", 3, s.vertices, rowsBy<double>(3, [&](long long v, double* row) {
-        const std::size_t local = static_cast<std::size_t>(s.vertexOwner[v]);
-        const int c = ownedNodes[local];
-        const Point2& p =
-            s.polygons ? lattice.polygonVertex[lattice.polygonOffset[c] + v - firstVertex[local]]
-                       : lattice.nucleus[c];
-        row[0] = p.x;
-        row[1] = p.y;
-        row[2] = 0.0;
-      }));
+      group, "vertex", 3, s.vertices, [&](long long first, long long count, double* values) {
+        s.forEachVertex(first, count,
+                        [&](long long v, std::size_t, const Point2&, const Point2& p) {
+                          double* row = values + 3 * (v - first);
+                          row[0] = p.x;
+                          row[1] = p.y;
+                          row[2] = 0.0;
+                        });
+      });
   // XDMF's mixed topology, cell after cell: 3 (a polygon), its vertex count, its vertex rows;
   // or the vertex row of each point. Pieces come in order, so a cursor walks the cells.
   std::size_t cell = 0;
@@ -347,19 +353,20 @@ void FieldWriter::write(const FieldStep& step) {
   writeRowsInPieces<double>(group, "angular_velocity", 1, s.nodes, nodeAngle(step.velocity));
   writeRows(group, "damage", step.damage, 1, s.nodes);
   // Vertices follow their cell rigidly: d = u + (R(psi) - I) r.
-  writeRowsInPieces<double>(group, "vertex_displacement", 3, s.vertices,
-                            [&](long long first, long long count, double* values) {
-                              for (long long v = first; v < first + count; ++v, values += 3) {
-                                const std::size_t c = static_cast<std::size_t>(s.vertexOwner[v]);
-                                const double psi = step.displacement[3 * c + 2], co = std::cos(psi),
-                                             si = std::sin(psi);
-                                const Point2& r = s.vertexArm[v];
-                                values[0] = step.displacement[3 * c] + (co - 1.0) * r.x - si * r.y;
-                                values[1] =
-                                    step.displacement[3 * c + 1] + si * r.x + (co - 1.0) * r.y;
-                                values[2] = 0.0;
-                              }
-                            });
+  writeRowsInPieces<double>(
+      group, "vertex_displacement", 3, s.vertices,
+      [&](long long first, long long count, double* values) {
+        s.forEachVertex(
+            first, count, [&](long long v, std::size_t c, const Point2& centre, const Point2& p) {
+              const Point2 r{p.x - centre.x, p.y - centre.y}; // the vertex's arm from the nucleus
+              const double psi = step.displacement[3 * c + 2], co = std::cos(psi),
+                           si = std::sin(psi);
+              double* row = values + 3 * (v - first);
+              row[0] = step.displacement[3 * c] + (co - 1.0) * r.x - si * r.y;
+              row[1] = step.displacement[3 * c + 1] + si * r.x + (co - 1.0) * r.y;
+              row[2] = 0.0;
+            });
+      });
   writeRows(group, "link_broken", step.linkBroken, 1, s.links);
   H5Gclose(group);
   H5Fflush(s.file, H5F_SCOPE_GLOBAL);

@@ -67,7 +67,6 @@ LinkSystem::LinkSystem(const Lattice& lattice, const Material& material,
   overlapMap_ = dofMap(localNodes_, comm);
   importer_ = Teuchos::rcp(new Import(ownedMap_, overlapMap_));
   overlapDisplacement_ = Teuchos::rcp(new Vector(overlapMap_));
-  overlapPrevious_ = Teuchos::rcp(new Vector(overlapMap_));
   halfAngles_ = Kokkos::View<HalfAngle*, DeviceType>("node half angles", localNodes_.size());
 
   // Link data for the kernels: one record per link, read whole.
@@ -220,7 +219,7 @@ bool LinkSystem::addContactCouplings() {
   overlapMap_ = dofMap(localNodes_, comm_);
   importer_ = Teuchos::rcp(new Import(ownedMap_, overlapMap_));
   overlapDisplacement_ = Teuchos::rcp(new Vector(overlapMap_));
-  overlapPrevious_ = Teuchos::rcp(new Vector(overlapMap_));
+  overlapPrevious_ = Teuchos::null; // made again on first use
   halfAngles_ = Kokkos::View<HalfAngle*, DeviceType>("node half angles", localNodes_.size());
   dofConstrained_ = Kokkos::View<int*, DeviceType>("dof constrained", 3 * localNodes_.size());
   if (!constrainedFlags_.empty())
@@ -376,6 +375,12 @@ void LinkSystem::setThresholds(const std::vector<double>& criticalStrain,
 
 void LinkSystem::gather(const Vector& d) const {
   overlapDisplacement_->doImport(d, *importer_, Tpetra::INSERT);
+}
+
+void LinkSystem::gatherPrevious(const Vector& dOld) const {
+  if (overlapPrevious_ == Teuchos::null)
+    overlapPrevious_ = Teuchos::rcp(new Vector(overlapMap_));
+  overlapPrevious_->doImport(dOld, *importer_, Tpetra::INSERT);
 }
 
 namespace {
@@ -614,7 +619,7 @@ void LinkSystem::stressAveragedForce(const Vector& dOld, const Vector& dNew, dou
   if (tangent && !tangentOffsetsValid_)
     computeTangentOffsets(*tangent);
   gather(dNew);
-  overlapPrevious_->doImport(dOld, *importer_, Tpetra::INSERT);
+  gatherPrevious(dOld);
   force.putScalar(0.0);
   if (tangent) {
     tangent->resumeFill();
@@ -748,7 +753,7 @@ void LinkSystem::addToTangent(CrsMatrix& tangent, const Vector& diagonal, double
 double LinkSystem::stressAveragedDissipation(const Vector& dOld, const Vector& dNew,
                                              double alpha1) const {
   gather(dNew);
-  overlapPrevious_->doImport(dOld, *importer_, Tpetra::INSERT);
+  gatherPrevious(dOld);
   const auto nodes = linkNodes_;
   const auto sections = linkSection_;
   const auto states = linkState_;

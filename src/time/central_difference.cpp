@@ -19,6 +19,7 @@
 
 #include <array>
 #include <cmath>
+#include <memory>
 #include <ostream>
 #include <sstream>
 #include <utility>
@@ -27,10 +28,12 @@ namespace fracsim {
 
 namespace {
 
-/// The leapfrog's velocity update of every owned row in one pass, with the energy terms of the
-/// step summed on the way (a fifth of an explicit run went to separate vector updates):
+/// The leapfrog's velocity update of every owned row in one pass, in place, with the energy
+/// terms of the step summed on the way (a fifth of an explicit run went to separate vector
+/// updates):
 ///   a = M^-1 (F_ext(t_{n+1}) - F_int - C v_{n+1/2}),  v_{n+3/2} = v_{n+1/2} + dt a,
-/// and the sums 1/2 v_{n+1/2}' M v_{n+3/2}, mean F_ext . dd and C v . dd with dd = dt v_{n+1/2}.
+/// and the sums 1/2 v_{n+1/2}' M v_{n+3/2}, mean F_ext . dd and C v . dd with dd = dt v_{n+1/2};
+/// on output steps also the mean velocity (v_{n+1/2} + v_{n+3/2}) / 2.
 struct LeapfrogUpdate {
   using View = Kokkos::View<double**, Kokkos::LayoutLeft, DeviceType>;
   using ConstView = Kokkos::View<const double**, Kokkos::LayoutLeft, DeviceType>;
@@ -41,19 +44,22 @@ struct LeapfrogUpdate {
   const unsigned value_count = 3;
 
   ConstView external, nextExternal, internal, damping, mass, inverseMass;
-  ConstView previous; ///< v_{n+1/2} in; it stays, for outputs and a second pass
-  View velocity;      ///< v_{n+3/2} out
-  View acceleration;  ///< a out
+  View velocity;     ///< v_{n+1/2} in, v_{n+3/2} out
+  View acceleration; ///< a out
+  View mean;         ///< the mean velocity out, when `withMean`
   double dt;
   bool damped;
+  bool withMean;
 
   KOKKOS_INLINE_FUNCTION void operator()(const int row, double sums[]) const {
-    const double p = previous(row, 0);
+    const double p = velocity(row, 0);
     const double c = damped ? damping(row, 0) : 0.0;
     const double a = inverseMass(row, 0) * ((nextExternal(row, 0) - internal(row, 0)) - c);
     const double v = p + dt * a;
     acceleration(row, 0) = a;
     velocity(row, 0) = v;
+    if (withMean)
+      mean(row, 0) = 0.5 * p + 0.5 * v;
     const double increment = dt * p;
     sums[kKinetic] += mass(row, 0) * p * v;
     sums[kExternalWork] += (0.5 * external(row, 0) + 0.5 * nextExternal(row, 0)) * increment;
@@ -112,34 +118,36 @@ public:
   static void run(DynamicState& s, double dt, int steps) {
     IntegratorContext& c = s.context;
     const auto& map = c.system.ownedMap();
-    // Every vector of the loop is allocated here, once. The two half-step velocities swap roles
-    // every step: *halfVelocity is v_{n+1/2} between steps, *previousHalf the one before.
-    Vector internal(map), damping(map), reaction(map), accelerationNext(map), externalA(map),
-        externalB(map), halfA(map), halfB(map);
+    // Every vector of the loop is allocated here, once, and no more than the step needs: the
+    // half-step velocity is updated in place (v_{n+1/2} between steps), the acceleration goes to
+    // s.a, the damping force exists only with damping, and a copy of v_{n+1/2} is made only in
+    // steps that break links (they update the velocity twice).
+    const bool damped = s.damped();
+    Vector internal(map), reaction(map), externalA(map), externalB(map), halfVelocity(map);
+    std::unique_ptr<Vector> damping = damped ? std::make_unique<Vector>(map) : nullptr;
+    std::unique_ptr<Vector> halfBeforeBreaks;
     Vector* external = &externalA; // F_ext(t_n); *nextExternal is F_ext(t_{n+1})
     Vector* nextExternal = &externalB;
-    Vector* halfVelocity = &halfA;
-    Vector* previousHalf = &halfB;
-    std::vector<double> prescribedNext, prescribedAhead, nextReaction(s.constrainedRows.size());
+    std::vector<double> prescribedNext, prescribedAhead, nextReaction(s.constrainedRows.size()),
+        constrainedHalf(s.constrainedRows.size());
 
     s.energy.stored = c.system.internalForce(s.d, internal);
     c.system.commitContact();
     s.externalForce(0.0, *external);
-    s.dampingForce(s.v, damping);
     // a_0 = M^-1 (F_ext - F_int - C v) at the free dofs.
-    auto acceleration = [&](const Vector& ext, const Vector& in, const Vector& damp, Vector& out) {
-      out.update(1.0, ext, -1.0, in, 0.0);
-      out.update(-1.0, damp, 1.0);
-      out.elementWiseMultiply(1.0, s.inverseMass, out, 0.0);
-    };
-    acceleration(*external, internal, damping, s.a);
-    halfVelocity->update(1.0, s.v, 0.5 * dt, s.a, 0.0);
+    s.a.update(1.0, *external, -1.0, internal, 0.0);
+    if (damped) {
+      s.dampingForce(s.v, *damping);
+      s.a.update(-1.0, *damping, 1.0);
+    }
+    s.a.elementWiseMultiply(1.0, s.inverseMass, s.a, 0.0);
+    halfVelocity.update(1.0, s.v, 0.5 * dt, s.a, 0.0);
     // A restart takes the state after its step instead (the histories up to it are copied).
     int first = 0;
     if (c.restart) {
       const Checkpoint& k = *c.restart;
       first = s.restoreShared(k, dt, steps);
-      c.system.scatterOwned(requiredState(k, k.halfVelocity, "half_velocity"), *halfVelocity);
+      c.system.scatterOwned(requiredState(k, k.halfVelocity, "half_velocity"), halfVelocity);
       c.system.scatterOwned(requiredState(k, k.external, "external_force"), *external);
       c.system.scatterOwned(requiredState(k, k.reaction, "reaction"), reaction);
     } else {
@@ -148,33 +156,35 @@ public:
     }
     // The leapfrog's own state beside the shared one.
     auto addState = [&](Checkpoint& k) {
-      k.halfVelocity = c.system.gatherGlobal(*halfVelocity);
+      k.halfVelocity = c.system.gatherGlobal(halfVelocity);
       k.external = c.system.gatherGlobal(*external);
       k.reaction = c.system.gatherGlobal(reaction);
     };
 
-    // v_{n+3/2} from v_{n+1/2} (in *previousHalf) and the forces at t_{n+1}, all rows at once;
-    // returns this rank's sums of the step's energy terms (LeapfrogUpdate's indices; the support
-    // work is the caller's).
+    // v_{n+3/2} from v_{n+1/2} (in halfVelocity, in place) and the forces at t_{n+1}, all rows
+    // at once, and the mean velocity into s.v when `withMean`; returns this rank's sums of the
+    // step's energy terms (LeapfrogUpdate's indices; the support work is the caller's).
     using Sums = std::array<double, 4>;
-    const bool damped = s.damped();
-    auto updateVelocity = [&]() {
+    auto updateVelocity = [&](bool withMean) {
       LeapfrogUpdate update;
       update.external = external->getLocalViewDevice(Tpetra::Access::ReadOnly);
       update.nextExternal = nextExternal->getLocalViewDevice(Tpetra::Access::ReadOnly);
       update.internal = internal.getLocalViewDevice(Tpetra::Access::ReadOnly);
-      update.damping = damping.getLocalViewDevice(Tpetra::Access::ReadOnly);
+      if (damped)
+        update.damping = damping->getLocalViewDevice(Tpetra::Access::ReadOnly);
       update.mass = s.mass.getLocalViewDevice(Tpetra::Access::ReadOnly);
       update.inverseMass = s.inverseMass.getLocalViewDevice(Tpetra::Access::ReadOnly);
-      update.previous = previousHalf->getLocalViewDevice(Tpetra::Access::ReadOnly);
-      update.velocity = halfVelocity->getLocalViewDevice(Tpetra::Access::OverwriteAll);
-      update.acceleration = accelerationNext.getLocalViewDevice(Tpetra::Access::OverwriteAll);
+      update.velocity = halfVelocity.getLocalViewDevice(Tpetra::Access::ReadWrite);
+      update.acceleration = s.a.getLocalViewDevice(Tpetra::Access::OverwriteAll);
+      if (withMean)
+        update.mean = s.v.getLocalViewDevice(Tpetra::Access::OverwriteAll);
       update.dt = dt;
       update.damped = damped;
+      update.withMean = withMean;
       Sums local{};
       Kokkos::parallel_reduce(
           "leapfrog update",
-          Kokkos::RangePolicy<ExecutionSpace>(0, static_cast<int>(update.previous.extent(0))),
+          Kokkos::RangePolicy<ExecutionSpace>(0, static_cast<int>(update.velocity.extent(0))),
           update, local.data());
       return local;
     };
@@ -189,18 +199,19 @@ public:
     c.progress.start(steps, steps * dt);
     for (int n = first; n < steps; ++n) {
       const double next = (n + 1) * dt;
-      // Displacement update; prescribed dofs take their values, their velocity the quotient.
-      std::swap(halfVelocity, previousHalf);
+      // Displacement update; prescribed dofs take their values, their velocity the quotient
+      // (kept for the supports' work, the update overwrites it).
       s.prescribedRowValues(next, prescribedNext);
       {
         const auto dv = s.d.getLocalViewHost(Tpetra::Access::ReadWrite);
-        const auto hv = previousHalf->getLocalViewHost(Tpetra::Access::ReadWrite);
+        const auto hv = halfVelocity.getLocalViewHost(Tpetra::Access::ReadWrite);
         for (std::size_t i = 0; i < s.constrainedRows.size(); ++i) {
           const int row = s.constrainedRows[i];
           hv(row, 0) = (prescribedNext[i] - dv(row, 0)) / dt;
+          constrainedHalf[i] = hv(row, 0);
         }
       }
-      s.d.update(dt, *previousHalf, 1.0);
+      s.d.update(dt, halfVelocity, 1.0);
 
       // Forces at t_{n+1} (and the fracture criterion in the same pass), then the next half-step
       // velocity.
@@ -210,8 +221,14 @@ public:
                             : c.system.internalForce(s.d, internal);
       s.externalForce(next, *nextExternal);
       if (damped)
-        s.dampingForce(*previousHalf, damping);
-      auto sums = updateVelocity();
+        s.dampingForce(halfVelocity, *damping);
+      const bool fieldStep = s.isFieldStep(n + 1, steps);
+      if (failing > 0) {
+        if (!halfBeforeBreaks)
+          halfBeforeBreaks = std::make_unique<Vector>(map);
+        halfBeforeBreaks->update(1.0, halfVelocity, 0.0);
+      }
+      auto sums = updateVelocity(fieldStep);
       // Links that violate the criterion break at the end of the step (all of them). What they
       // take with them is the drop of the leapfrog's energy 1/2 v_{n+1/2}' M v_{n+3/2} + W + W_c
       // that removing them causes, which books the break exactly in the scheme's own energy:
@@ -220,7 +237,8 @@ public:
         const double before = 0.5 * overRanks(sums)[LeapfrogUpdate::kKinetic] + s.energy.stored +
                               c.system.contactPotential();
         s.energy.stored = c.system.internalForce(s.d, internal);
-        sums = updateVelocity();
+        halfVelocity.update(1.0, *halfBeforeBreaks, 0.0);
+        sums = updateVelocity(fieldStep);
         c.fracture.addEnergy(before - (0.5 * overRanks(sums)[LeapfrogUpdate::kKinetic] +
                                        s.energy.stored + c.system.contactPotential()));
       }
@@ -234,14 +252,14 @@ public:
         const auto r = reaction.getLocalViewHost(Tpetra::Access::ReadWrite);
         const auto m = s.mass.getLocalViewHost(Tpetra::Access::ReadOnly);
         const auto dv = s.d.getLocalViewHost(Tpetra::Access::ReadOnly);
-        const auto vp = previousHalf->getLocalViewHost(Tpetra::Access::ReadOnly);
         const auto fi = internal.getLocalViewHost(Tpetra::Access::ReadOnly);
         const auto fe = nextExternal->getLocalViewHost(Tpetra::Access::ReadOnly);
         for (std::size_t i = 0; i < s.constrainedRows.size(); ++i) {
           const int row = s.constrainedRows[i];
           const double velocityAhead = (prescribedAhead[i] - dv(row, 0)) / dt;
-          nextReaction[i] = m(row, 0) * (velocityAhead - vp(row, 0)) / dt + fi(row, 0) - fe(row, 0);
-          supportWork += (0.5 * r(row, 0) + 0.5 * nextReaction[i]) * (dt * vp(row, 0));
+          const double half = constrainedHalf[i]; // v_{n+1/2} there
+          nextReaction[i] = m(row, 0) * (velocityAhead - half) / dt + fi(row, 0) - fe(row, 0);
+          supportWork += (0.5 * r(row, 0) + 0.5 * nextReaction[i]) * (dt * half);
           r(row, 0) = nextReaction[i];
         }
       }
@@ -256,11 +274,6 @@ public:
       s.energy.damping += totals[LeapfrogUpdate::kDampingWork];
       s.energy.externalWork += totals[LeapfrogUpdate::kSupportWork];
       s.energy.kinetic = 0.5 * totals[LeapfrogUpdate::kKinetic];
-      if (s.isFieldStep(n + 1, steps)) {
-        // Velocity at t_{n+1} as the mean of the half steps around it.
-        s.v.update(0.5, *previousHalf, 0.5, *halfVelocity, 0.0);
-        s.a.update(1.0, accelerationNext, 0.0);
-      }
       s.write(n + 1, steps, next, internal);
       s.stopIfUnstable("Central Difference", n + 1, steps, next, dt, internal);
       s.checkpointOrStop(n + 1, steps, next, dt, internal, addState);

@@ -27,7 +27,8 @@ struct FieldStep {
 class FieldWriter {
 public:
   /// Creates `h5Path` with the lattice and prepares `xdmfPath`. `ownedNodes` and `ownedLinks`
-  /// are the global ids this rank writes; together the ranks own each exactly once.
+  /// are the global ids this rank writes; together the ranks own each exactly once. The steps
+  /// read the cell polygons from `lattice`, which must outlive the writer.
   FieldWriter(MPI_Comm comm, const std::string& h5Path, const std::string& xdmfPath,
               const Lattice& lattice, const std::vector<int>& ownedNodes,
               const std::vector<int>& ownedLinks);

@@ -177,6 +177,9 @@ public:
 private:
   /// Imports the ghost displacements of `d` into the overlap vector.
   void gather(const Vector& d) const;
+  /// The same for the previous state of the stress-averaged forces (its vector is made on first
+  /// use: explicit runs never need it).
+  void gatherPrevious(const Vector& dOld) const;
 
   /// (Re)builds the Jacobian graph from the local links and the contact couplings.
   void buildGraph() const;
@@ -204,8 +207,9 @@ private:
   Teuchos::RCP<const Map> ownedMap_, overlapMap_;
   Teuchos::RCP<const Import> importer_;
   mutable Teuchos::RCP<const CrsGraph> graph_; ///< built on first use (buildGraph)
-  Teuchos::RCP<Vector> overlapDisplacement_, overlapPrevious_;
-  mutable Teuchos::RCP<Vector> scratchForce_; ///< findFailures' unused forces, made on first use
+  Teuchos::RCP<Vector> overlapDisplacement_;
+  mutable Teuchos::RCP<Vector> overlapPrevious_; ///< see gatherPrevious()
+  mutable Teuchos::RCP<Vector> scratchForce_;    ///< findFailures' unused forces, made on first use
   std::vector<int> ownedNodes_, localNodes_, localLinks_, ownedLinks_;
   int numOwnedNodes_ = 0;
   double typicalStiffness_ = 0.0;
