@@ -37,6 +37,7 @@ fs::path scratchFolder() {
 struct Bench {
   Lattice lattice;
   std::vector<int> ownedNodes, ownedLinks;
+  std::vector<double> displacement, velocity;
   FieldStep step;
 
   explicit Bench(int cells) {
@@ -56,9 +57,11 @@ struct Bench {
         ownedLinks.push_back(k);
     // Values of a deforming lattice: no runs of equal numbers for the file system to like.
     for (std::size_t i = 0; i < 3 * ownedNodes.size(); ++i) {
-      step.displacement.push_back(1e-6 * std::sin(0.37 * static_cast<double>(i)));
-      step.velocity.push_back(1e-2 * std::cos(0.11 * static_cast<double>(i)));
+      displacement.push_back(1e-6 * std::sin(0.37 * static_cast<double>(i)));
+      velocity.push_back(1e-2 * std::cos(0.11 * static_cast<double>(i)));
     }
+    step.displacement = displacement.data();
+    step.velocity = velocity.data();
     for (std::size_t i = 0; i < ownedNodes.size(); ++i)
       step.damage.push_back(static_cast<double>(i % 7) / 7.0);
     for (std::size_t k = 0; k < ownedLinks.size(); ++k)

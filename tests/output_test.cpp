@@ -86,12 +86,15 @@ TEST(FieldWriter, RereadsToTheSameNumbersOnEveryRankCount) {
   auto state = [](int id) { return std::array<double, 3>{1e-4 * id, -2e-4 * id, 0.01 * id}; };
   FieldStep step;
   step.time = 2.5e-6;
+  std::vector<double> ownedDisplacement, ownedVelocity;
   for (int id : owned) {
     const auto s = state(id);
-    step.displacement.insert(step.displacement.end(), s.begin(), s.end());
-    step.velocity.insert(step.velocity.end(), {1.0 * id, 2.0 * id, 3.0 * id});
+    ownedDisplacement.insert(ownedDisplacement.end(), s.begin(), s.end());
+    ownedVelocity.insert(ownedVelocity.end(), {1.0 * id, 2.0 * id, 3.0 * id});
     step.damage.push_back(0.5);
   }
+  step.displacement = ownedDisplacement.data();
+  step.velocity = ownedVelocity.data();
   for (int k : ownedLinks)
     step.linkBroken.push_back(k % 3 == 0);
   {

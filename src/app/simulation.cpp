@@ -68,8 +68,8 @@ void writeInitialState(const Model& model, RunOutput& output, const std::vector<
   const auto velocity = initialVelocity(model, ownedNodes);
   const std::vector<double> displacement(3 * ownedNodes.size(), 0.0);
   StepState state;
-  state.displacement = &displacement;
-  state.velocity = &velocity;
+  state.displacement = displacement.data();
+  state.velocity = velocity.data();
   for (std::size_t i = 0; i < ownedNodes.size(); ++i) {
     const double* v = &velocity[3 * i];
     const int c = ownedNodes[i];

@@ -316,8 +316,8 @@ FieldWriter::~FieldWriter() {
 void FieldWriter::write(const FieldStep& step) {
   Impl& s = *impl_;
   const std::size_t n = s.ownedNodes.size();
-  if (step.displacement.size() != 3 * n || step.velocity.size() != 3 * n ||
-      step.damage.size() != n || step.linkBroken.size() != static_cast<std::size_t>(s.links.rows))
+  if (step.displacement == nullptr || step.damage.size() != n ||
+      step.linkBroken.size() != static_cast<std::size_t>(s.links.rows))
     throw std::invalid_argument("FieldWriter::write: field sizes do not match the owned rows");
 
   char name[32];
@@ -331,20 +331,21 @@ void FieldWriter::write(const FieldStep& step) {
   H5Aclose(attribute);
   H5Sclose(scalar);
 
-  // Each field is written a piece at a time straight from the step (x, y, 0 for vectors).
-  auto nodeVector = [&](const std::vector<double>& field) {
-    return [&field](long long first, long long count, double* values) {
+  // Each field is written a piece at a time straight from the step (x, y, 0 for vectors; a
+  // null field is zero).
+  auto nodeVector = [](const double* field) {
+    return [field](long long first, long long count, double* values) {
       for (long long c = first; c < first + count; ++c, values += 3) {
-        values[0] = field[3 * c];
-        values[1] = field[3 * c + 1];
+        values[0] = field ? field[3 * c] : 0.0;
+        values[1] = field ? field[3 * c + 1] : 0.0;
         values[2] = 0.0;
       }
     };
   };
-  auto nodeAngle = [&](const std::vector<double>& field) {
-    return [&field](long long first, long long count, double* values) {
+  auto nodeAngle = [](const double* field) {
+    return [field](long long first, long long count, double* values) {
       for (long long c = first; c < first + count; ++c)
-        *values++ = field[3 * c + 2];
+        *values++ = field ? field[3 * c + 2] : 0.0;
     };
   };
   writeRowsInPieces<double>(group, "displacement", 3, s.nodes, nodeVector(step.displacement));

@@ -61,7 +61,7 @@ struct RunOutput::Impl {
 
   /// Sums per-node values of `source` (3 per owned node) over `nodes` across the ranks; with
   /// `each`, keeps the nodes apart (3 values per node) instead of summing them.
-  std::vector<double> collect(const std::vector<double>* source, const std::vector<int>& nodes,
+  std::vector<double> collect(const double* source, const std::vector<int>& nodes,
                               bool each) const {
     std::vector<double> values(each ? 3 * nodes.size() : 3, 0.0);
     if (source != nullptr)
@@ -70,7 +70,7 @@ struct RunOutput::Impl {
         if (position < 0)
           continue;
         for (int d = 0; d < 3; ++d)
-          values[(each ? 3 * n : 0) + d] += (*source)[3 * static_cast<std::size_t>(position) + d];
+          values[(each ? 3 * n : 0) + d] += source[3 * static_cast<std::size_t>(position) + d];
       }
     MPI_Allreduce(MPI_IN_PLACE, values.data(), static_cast<int>(values.size()), MPI_DOUBLE, MPI_SUM,
                   comm);
@@ -191,8 +191,8 @@ void RunOutput::write(const StepState& state) {
   const std::size_t n = s.ownedNodes.size();
   FieldStep step;
   step.time = state.time;
-  step.displacement = *state.displacement;
-  step.velocity = state.velocity ? *state.velocity : std::vector<double>(3 * n, 0.0);
+  step.displacement = state.displacement;
+  step.velocity = state.velocity;
   step.damage.assign(n, 0.0);
   step.linkBroken.assign(s.ownedLinks.size(), 0);
   if (state.linkBroken != nullptr) {

@@ -229,11 +229,6 @@ bool LinkSystem::addContactCouplings() {
   return true;
 }
 
-std::vector<double> hostCopy(const Vector& vector) {
-  const auto view = vector.getLocalViewHost(Tpetra::Access::ReadOnly);
-  return std::vector<double>(view.data(), view.data() + view.extent(0));
-}
-
 void LinkSystem::scatterOwned(const std::vector<double>& global, Vector& owned) const {
   const auto view = owned.getLocalViewHost(Tpetra::Access::OverwriteAll);
   for (std::size_t i = 0; i < ownedNodes_.size(); ++i)

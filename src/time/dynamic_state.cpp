@@ -287,14 +287,14 @@ void DynamicState::writeNow(double t, const Vector& internalForce, bool fields,
   state.tracked = tracked;
   if (!state.fields && !state.tracked)
     return;
-  // A tracked-only step needs the displacements alone.
-  const auto displacement = hostCopy(d);
-  const auto velocity = state.fields ? hostCopy(v) : std::vector<double>();
-  const auto force = state.fields ? hostCopy(internalForce) : std::vector<double>();
+  // The outputs read the state's own host views.
+  const auto displacement = d.getLocalViewHost(Tpetra::Access::ReadOnly);
+  const auto velocity = v.getLocalViewHost(Tpetra::Access::ReadOnly);
+  const auto force = internalForce.getLocalViewHost(Tpetra::Access::ReadOnly);
   state.time = t;
-  state.displacement = &displacement;
-  state.velocity = &velocity;
-  state.internalForce = &force;
+  state.displacement = displacement.data();
+  state.velocity = velocity.data();
+  state.internalForce = force.data();
   state.linkBroken = &context.fracture.broken();
   state.energy = currentEnergy();
   context.output.write(state);

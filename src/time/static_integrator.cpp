@@ -56,11 +56,12 @@ public:
 
     EnergyTerms energy;
     auto write = [&](double t) {
-      const auto displacement = hostCopy(x), force = hostCopy(internal);
+      const auto displacement = x.getLocalViewHost(Tpetra::Access::ReadOnly);
+      const auto force = internal.getLocalViewHost(Tpetra::Access::ReadOnly);
       StepState state;
       state.time = t;
-      state.displacement = &displacement;
-      state.internalForce = &force;
+      state.displacement = displacement.data();
+      state.internalForce = force.data();
       state.linkBroken = &c.fracture.broken();
       state.energy = energy;
       state.energy.fracture = c.fracture.energy();

@@ -17,10 +17,12 @@ namespace fracsim {
 /// One output step's state of the rank's owned nodes (in ownedNodes order) and owned links.
 struct FieldStep {
   double time = 0.0;
-  std::vector<double> displacement; ///< u, v, psi per owned node [m, m, rad]
-  std::vector<double> velocity;     ///< vx, vy, omega per owned node [m/s, m/s, rad/s]
-  std::vector<double> damage;       ///< fraction of the node's links that are broken [-]
-  std::vector<int> linkBroken;      ///< 1 for a broken owned link, 0 otherwise
+  /// u, v, psi per owned node [m, m, rad], read in place: the caller's, not a copy.
+  const double* displacement = nullptr;
+  /// vx, vy, omega per owned node [m/s, m/s, rad/s], read in place; nullptr: at rest.
+  const double* velocity = nullptr;
+  std::vector<double> damage;  ///< fraction of the node's links that are broken [-]
+  std::vector<int> linkBroken; ///< 1 for a broken owned link, 0 otherwise
 };
 
 /// Writes the lattice once and one group of fields per output step (collective calls).

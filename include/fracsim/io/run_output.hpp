@@ -20,10 +20,11 @@ class RunTimes;
 /// order given to RunOutput) and over all links.
 struct StepState {
   double time = 0.0;
-  const std::vector<double>* displacement = nullptr;  ///< u, v, psi [m, m, rad]
-  const std::vector<double>* velocity = nullptr;      ///< vx, vy, omega; nullptr: at rest
-  const std::vector<double>* internalForce = nullptr; ///< F_int [N, N, N m]; nullptr: zero
-  const std::vector<char>* linkBroken = nullptr;      ///< per global link; nullptr: all intact
+  // Three values per owned node, in ownedNodes order, read in place (no copy of the state).
+  const double* displacement = nullptr;          ///< u, v, psi [m, m, rad]
+  const double* velocity = nullptr;              ///< vx, vy, omega; nullptr: at rest
+  const double* internalForce = nullptr;         ///< F_int [N, N, N m]; nullptr: zero
+  const std::vector<char>* linkBroken = nullptr; ///< per global link; nullptr: all intact
   EnergyTerms energy;
   bool fields = true;  ///< a field step: fields.h5, energy.csv, force_displacement.csv, pictures
   bool tracked = true; ///< a tracked step: tracked.csv rows

@@ -27,8 +27,6 @@ namespace fracsim {
 /// may be listed on several ranks: an overlapping map).
 Teuchos::RCP<const Map> dofMap(const std::vector<int>& nodes, const Teuchos::RCP<const Comm>& comm);
 
-/// The values of a vector's owned entries, on the host.
-std::vector<double> hostCopy(const Vector& vector);
 
 class ContactSystem;
 class RunTimes;
