@@ -33,23 +33,21 @@ namespace {
 /// updates):
 ///   a = M^-1 (F_ext(t_{n+1}) - F_int - C v_{n+1/2}),  v_{n+3/2} = v_{n+1/2} + dt a,
 /// and the sums 1/2 v_{n+1/2}' M v_{n+3/2}, mean F_ext . dd and C v . dd with dd = dt v_{n+1/2};
-/// on output steps also the mean velocity (v_{n+1/2} + v_{n+3/2}) / 2.
-struct LeapfrogUpdate {
+/// with WithMean (output steps) also the mean velocity (v_{n+1/2} + v_{n+3/2}) / 2.
+template <bool WithMean> struct LeapfrogUpdate {
   using View = Kokkos::View<double**, Kokkos::LayoutLeft, DeviceType>;
   using ConstView = Kokkos::View<const double**, Kokkos::LayoutLeft, DeviceType>;
   using value_type = double[];
   using size_type = int;
   static constexpr int kKinetic = 0, kExternalWork = 1, kDampingWork = 2;
-  static constexpr int kSupportWork = 3; ///< not summed here: the caller adds it to the sums
   const unsigned value_count = 3;
 
   ConstView external, nextExternal, internal, damping, mass, inverseMass;
   View velocity;     ///< v_{n+1/2} in, v_{n+3/2} out
   View acceleration; ///< a out
-  View mean;         ///< the mean velocity out, when `withMean`
+  View mean;         ///< the mean velocity out, with WithMean
   double dt;
   bool damped;
-  bool withMean;
 
   KOKKOS_INLINE_FUNCTION void operator()(const int row, double sums[]) const {
     const double p = velocity(row, 0);
@@ -58,7 +56,7 @@ struct LeapfrogUpdate {
     const double v = p + dt * a;
     acceleration(row, 0) = a;
     velocity(row, 0) = v;
-    if (withMean)
+    if constexpr (WithMean)
       mean(row, 0) = 0.5 * p + 0.5 * v;
     const double increment = dt * p;
     sums[kKinetic] += mass(row, 0) * p * v;
@@ -163,10 +161,13 @@ public:
 
     // v_{n+3/2} from v_{n+1/2} (in halfVelocity, in place) and the forces at t_{n+1}, all rows
     // at once, and the mean velocity into s.v when `withMean`; returns this rank's sums of the
-    // step's energy terms (LeapfrogUpdate's indices; the support work is the caller's).
+    // step's energy terms (kKinetic, kExternalWork, kDampingWork; kSupportWork is the caller's).
     using Sums = std::array<double, 4>;
-    auto updateVelocity = [&](bool withMean) {
-      LeapfrogUpdate update;
+    enum SumIndex { kKinetic = 0, kExternalWork = 1, kDampingWork = 2, kSupportWork = 3 };
+    static_assert(LeapfrogUpdate<false>::kKinetic == kKinetic &&
+                  LeapfrogUpdate<false>::kExternalWork == kExternalWork &&
+                  LeapfrogUpdate<false>::kDampingWork == kDampingWork);
+    auto runPass = [&](auto& update) {
       update.external = external->getLocalViewDevice(Tpetra::Access::ReadOnly);
       update.nextExternal = nextExternal->getLocalViewDevice(Tpetra::Access::ReadOnly);
       update.internal = internal.getLocalViewDevice(Tpetra::Access::ReadOnly);
@@ -176,17 +177,23 @@ public:
       update.inverseMass = s.inverseMass.getLocalViewDevice(Tpetra::Access::ReadOnly);
       update.velocity = halfVelocity.getLocalViewDevice(Tpetra::Access::ReadWrite);
       update.acceleration = s.a.getLocalViewDevice(Tpetra::Access::OverwriteAll);
-      if (withMean)
-        update.mean = s.v.getLocalViewDevice(Tpetra::Access::OverwriteAll);
       update.dt = dt;
       update.damped = damped;
-      update.withMean = withMean;
       Sums local{};
       Kokkos::parallel_reduce(
           "leapfrog update",
           Kokkos::RangePolicy<ExecutionSpace>(0, static_cast<int>(update.velocity.extent(0))),
           update, local.data());
       return local;
+    };
+    auto updateVelocity = [&](bool withMean) {
+      if (!withMean) {
+        LeapfrogUpdate<false> pass;
+        return runPass(pass);
+      }
+      LeapfrogUpdate<true> pass;
+      pass.mean = s.v.getLocalViewDevice(Tpetra::Access::OverwriteAll);
+      return runPass(pass);
     };
     // One reduction a step carries all the terms (collective).
     auto overRanks = [&](const Sums& local) {
@@ -234,19 +241,19 @@ public:
       // that removing them causes, which books the break exactly in the scheme's own energy:
       // cells a compressed link pressed into each other now store contact energy W_c instead.
       if (failing > 0 && c.fracture.breakFound(next, 0, false) > 0) {
-        const double before = 0.5 * overRanks(sums)[LeapfrogUpdate::kKinetic] + s.energy.stored +
-                              c.system.contactPotential();
+        const double before =
+            0.5 * overRanks(sums)[kKinetic] + s.energy.stored + c.system.contactPotential();
         s.energy.stored = c.system.internalForce(s.d, internal);
         halfVelocity.update(1.0, *halfBeforeBreaks, 0.0);
         sums = updateVelocity(fieldStep);
-        c.fracture.addEnergy(before - (0.5 * overRanks(sums)[LeapfrogUpdate::kKinetic] +
-                                       s.energy.stored + c.system.contactPotential()));
+        c.fracture.addEnergy(before - (0.5 * overRanks(sums)[kKinetic] + s.energy.stored +
+                                       c.system.contactPotential()));
       }
       c.system.commitContact();
 
       // Work of the supports on prescribed dofs: the reaction M a + F_int - F_ext there, with
       // the acceleration of the prescribed motion, (p(t_{n+2}) - 2 p(t_{n+1}) + p(t_n)) / dt^2.
-      double& supportWork = sums[LeapfrogUpdate::kSupportWork];
+      double& supportWork = sums[kSupportWork];
       if (!s.constrainedRows.empty()) {
         s.prescribedRowValues(next + dt, prescribedAhead);
         const auto r = reaction.getLocalViewHost(Tpetra::Access::ReadWrite);
@@ -270,10 +277,10 @@ public:
       // energy of a linear lattice is conserved exactly (the mean velocity's is off by
       // (omega dt / 2)^2). Every step has it: an instability shows first as energy from nowhere.
       const Sums totals = overRanks(sums);
-      s.energy.externalWork += totals[LeapfrogUpdate::kExternalWork];
-      s.energy.damping += totals[LeapfrogUpdate::kDampingWork];
-      s.energy.externalWork += totals[LeapfrogUpdate::kSupportWork];
-      s.energy.kinetic = 0.5 * totals[LeapfrogUpdate::kKinetic];
+      s.energy.externalWork += totals[kExternalWork];
+      s.energy.damping += totals[kDampingWork];
+      s.energy.externalWork += totals[kSupportWork];
+      s.energy.kinetic = 0.5 * totals[kKinetic];
       s.write(n + 1, steps, next, internal);
       s.stopIfUnstable("Central Difference", n + 1, steps, next, dt, internal);
       s.checkpointOrStop(n + 1, steps, next, dt, internal, addState);
