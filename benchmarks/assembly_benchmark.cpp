@@ -20,6 +20,7 @@
 #include "fracsim/solvers/nonlinear_solver.hpp"
 #include "fracsim/solvers/static_problem.hpp"
 
+#include "benchmark_cases.hpp"
 #include "mpi_benchmark_main.hpp"
 #include <Amesos2.hpp>
 #include <Stratimikos_DefaultLinearSolverBuilder.hpp>
@@ -38,7 +39,6 @@
 #include <chrono>
 #include <cmath>
 #include <fstream>
-#include <map>
 #include <memory>
 
 using namespace fracsim;
@@ -53,16 +53,13 @@ struct Bench {
   std::unique_ptr<Vector> displacement;
 
   explicit Bench(int cells) {
-    const double size = 0.002, height = size * std::sqrt(cells / 2.0);
-    const Box box{0.0, 0.0, 2.0 * height, height};
-    lattice = clippedVoronoi(randomNuclei(box, size, 0.5 * size, 1), box);
-    completeLattice(lattice, 0.1, 2400.0, false);
+    lattice = benchmarks::voronoiBlock(cells);
     const auto comm = Teuchos::rcp(new Teuchos::MpiComm<int>(MPI_COMM_WORLD));
     system = std::make_unique<LinkSystem>(lattice, Material{3.0e10, 1.25e10, 2400.0, 1.0},
                                           coordinateBisection(lattice, comm->getSize()), comm);
     constrained.assign(3 * lattice.numNodes(), 0);
     for (int n = 0; n < lattice.numNodes(); ++n)
-      if (lattice.nucleus[n].y < 1.5 * size)
+      if (lattice.nucleus[n].y < 1.5 * benchmarks::kCellSize)
         for (int d = 0; d < 3; ++d)
           constrained[3 * n + d] = 1;
     system->setConstrainedDofs(constrained, system->typicalStiffness());
@@ -80,14 +77,7 @@ struct Bench {
 };
 
 /// Lattices built once per size; cleared before Kokkos is finalised.
-std::map<int, std::unique_ptr<Bench>> cache;
-
-Bench& bench(int cells) {
-  auto& entry = cache[cells];
-  if (!entry)
-    entry = std::make_unique<Bench>(cells);
-  return *entry;
-}
+benchmarks::CaseCache<Bench> bench;
 
 double seconds(std::chrono::steady_clock::time_point start) {
   return std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
@@ -257,6 +247,6 @@ BENCHMARK(ImplicitStepParts)->Arg(34000)->Iterations(3)->Unit(benchmark::kMillis
 int main(int argc, char** argv) {
   Tpetra::ScopeGuard tpetra(&argc, &argv);
   fracsim::benchmarks::runOnAllRanks(argc, argv);
-  cache.clear(); // before Kokkos is finalised
+  bench.clear(); // before Kokkos is finalised
   return 0;
 }

@@ -12,6 +12,7 @@
 #include "fracsim/parallel/contact_system.hpp"
 #include "fracsim/parallel/partition.hpp"
 
+#include "benchmark_cases.hpp"
 #include "mpi_benchmark_main.hpp"
 #include <Teuchos_DefaultMpiComm.hpp>
 #include <Tpetra_Core.hpp>
@@ -19,7 +20,6 @@
 #include <benchmark/benchmark.h>
 
 #include <cmath>
-#include <map>
 #include <memory>
 #include <random>
 
@@ -36,10 +36,7 @@ struct Bench {
   std::unique_ptr<Vector> displacement, shaken, force;
 
   explicit Bench(int cells) {
-    const double size = 0.002, height = size * std::sqrt(cells / 2.0);
-    const Box box{0.0, 0.0, 2.0 * height, height};
-    lattice = clippedVoronoi(randomNuclei(box, size, 0.5 * size, 1), box);
-    completeLattice(lattice, 0.1, 2400.0, false);
+    lattice = benchmarks::voronoiBlock(cells);
     const auto comm = Teuchos::rcp(new Teuchos::MpiComm<int>(MPI_COMM_WORLD));
     owner = coordinateBisection(lattice, comm->getSize());
     std::vector<GlobalOrdinal> dofs;
@@ -61,21 +58,14 @@ struct Bench {
       // The same random motion of a cell on any number of ranks: seeded by its dof.
       std::mt19937_64 random(static_cast<std::uint64_t>(dofs[i]));
       std::uniform_real_distribution<double> unit(-1.0, 1.0);
-      view(i, 0) = (dofs[i] % 3 == 2 ? 0.02 : 0.02 * size) * unit(random);
+      view(i, 0) = (dofs[i] % 3 == 2 ? 0.02 : 0.02 * benchmarks::kCellSize) * unit(random);
       // Far enough to force a new listing of the candidates.
-      shake(i, 0) = view(i, 0) + (dofs[i] % 3 == 2 ? 0.0 : 0.5 * size);
+      shake(i, 0) = view(i, 0) + (dofs[i] % 3 == 2 ? 0.0 : 0.5 * benchmarks::kCellSize);
     }
   }
 };
 
-std::map<int, std::unique_ptr<Bench>> cache;
-
-Bench& bench(int cells) {
-  auto& slot = cache[cells];
-  if (!slot)
-    slot = std::make_unique<Bench>(cells);
-  return *slot;
-}
+benchmarks::CaseCache<Bench> bench;
 
 void ContactForces(benchmark::State& state) {
   Bench& b = bench(static_cast<int>(state.range(0)));
@@ -115,6 +105,6 @@ BENCHMARK(ContactListing)->Arg(100000)->Iterations(6)->Unit(benchmark::kMillisec
 int main(int argc, char** argv) {
   Tpetra::ScopeGuard tpetra(&argc, &argv);
   fracsim::benchmarks::runOnAllRanks(argc, argv);
-  cache.clear(); // before Kokkos is finalised
+  bench.clear(); // before Kokkos is finalised
   return 0;
 }

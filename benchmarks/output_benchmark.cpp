@@ -13,6 +13,7 @@
 #include "fracsim/io/field_writer.hpp"
 #include "fracsim/parallel/partition.hpp"
 
+#include "benchmark_cases.hpp"
 #include "mpi_benchmark_main.hpp"
 #include <Tpetra_Core.hpp>
 
@@ -20,7 +21,6 @@
 
 #include <cmath>
 #include <filesystem>
-#include <map>
 #include <memory>
 
 namespace fs = std::filesystem;
@@ -41,10 +41,7 @@ struct Bench {
   FieldStep step;
 
   explicit Bench(int cells) {
-    const double size = 0.002, height = size * std::sqrt(cells / 2.0);
-    const Box box{0.0, 0.0, 2.0 * height, height};
-    lattice = clippedVoronoi(randomNuclei(box, size, 0.5 * size, 1), box);
-    completeLattice(lattice, 0.1, 2400.0, false);
+    lattice = benchmarks::voronoiBlock(cells);
     int rank = 0, ranks = 1;
     MPI_Comm_rank(MPI_COMM_WORLD, &rank);
     MPI_Comm_size(MPI_COMM_WORLD, &ranks);
@@ -81,14 +78,7 @@ struct Bench {
   }
 };
 
-std::map<int, std::unique_ptr<Bench>> cache;
-
-Bench& bench(int cells) {
-  auto& slot = cache[cells];
-  if (!slot)
-    slot = std::make_unique<Bench>(cells);
-  return *slot;
-}
+benchmarks::CaseCache<Bench> bench;
 
 void FieldsStep(benchmark::State& state) {
   Bench& b = bench(static_cast<int>(state.range(0)));
@@ -133,7 +123,7 @@ BENCHMARK(FieldsLattice)->Arg(100000)->Iterations(3)->UseRealTime()->Unit(benchm
 int main(int argc, char** argv) {
   Tpetra::ScopeGuard tpetra(&argc, &argv);
   fracsim::benchmarks::runOnAllRanks(argc, argv);
-  cache.clear();
+  bench.clear(); // before Kokkos is finalised
   MPI_Barrier(MPI_COMM_WORLD);
   int rank = 0;
   MPI_Comm_rank(MPI_COMM_WORLD, &rank);
