@@ -27,7 +27,6 @@ namespace fracsim {
 /// may be listed on several ranks: an overlapping map).
 Teuchos::RCP<const Map> dofMap(const std::vector<int>& nodes, const Teuchos::RCP<const Comm>& comm);
 
-
 class ContactSystem;
 class RunTimes;
 
