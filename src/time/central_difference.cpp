@@ -28,18 +28,23 @@ namespace fracsim {
 
 namespace {
 
+/// Where each energy term of a step sits in its sums.
+struct LeapfrogSums {
+  static constexpr int kKinetic = 0, kExternalWork = 1, kDampingWork = 2;
+  static constexpr int kSupportWork = 3; ///< not summed by the update: the caller adds it
+};
+
 /// The leapfrog's velocity update of every owned row in one pass, in place, with the energy
 /// terms of the step summed on the way (a fifth of an explicit run went to separate vector
 /// updates):
 ///   a = M^-1 (F_ext(t_{n+1}) - F_int - C v_{n+1/2}),  v_{n+3/2} = v_{n+1/2} + dt a,
 /// and the sums 1/2 v_{n+1/2}' M v_{n+3/2}, mean F_ext . dd and C v . dd with dd = dt v_{n+1/2};
 /// with WithMean (output steps) also the mean velocity (v_{n+1/2} + v_{n+3/2}) / 2.
-template <bool WithMean> struct LeapfrogUpdate {
+template <bool WithMean> struct LeapfrogUpdate : LeapfrogSums {
   using View = Kokkos::View<double**, Kokkos::LayoutLeft, DeviceType>;
   using ConstView = Kokkos::View<const double**, Kokkos::LayoutLeft, DeviceType>;
   using value_type = double[];
   using size_type = int;
-  static constexpr int kKinetic = 0, kExternalWork = 1, kDampingWork = 2;
   const unsigned value_count = 3;
 
   ConstView external, nextExternal, internal, damping, mass, inverseMass;
@@ -161,12 +166,8 @@ public:
 
     // v_{n+3/2} from v_{n+1/2} (in halfVelocity, in place) and the forces at t_{n+1}, all rows
     // at once, and the mean velocity into s.v when `withMean`; returns this rank's sums of the
-    // step's energy terms (kKinetic, kExternalWork, kDampingWork; kSupportWork is the caller's).
+    // step's energy terms (LeapfrogSums' indices; the support work is the caller's).
     using Sums = std::array<double, 4>;
-    enum SumIndex { kKinetic = 0, kExternalWork = 1, kDampingWork = 2, kSupportWork = 3 };
-    static_assert(LeapfrogUpdate<false>::kKinetic == kKinetic &&
-                  LeapfrogUpdate<false>::kExternalWork == kExternalWork &&
-                  LeapfrogUpdate<false>::kDampingWork == kDampingWork);
     auto runPass = [&](auto& update) {
       update.external = external->getLocalViewDevice(Tpetra::Access::ReadOnly);
       update.nextExternal = nextExternal->getLocalViewDevice(Tpetra::Access::ReadOnly);
@@ -241,19 +242,19 @@ public:
       // that removing them causes, which books the break exactly in the scheme's own energy:
       // cells a compressed link pressed into each other now store contact energy W_c instead.
       if (failing > 0 && c.fracture.breakFound(next, 0, false) > 0) {
-        const double before =
-            0.5 * overRanks(sums)[kKinetic] + s.energy.stored + c.system.contactPotential();
+        const double before = 0.5 * overRanks(sums)[LeapfrogSums::kKinetic] + s.energy.stored +
+                              c.system.contactPotential();
         s.energy.stored = c.system.internalForce(s.d, internal);
         halfVelocity.update(1.0, *halfBeforeBreaks, 0.0);
         sums = updateVelocity(fieldStep);
-        c.fracture.addEnergy(before - (0.5 * overRanks(sums)[kKinetic] + s.energy.stored +
-                                       c.system.contactPotential()));
+        c.fracture.addEnergy(before - (0.5 * overRanks(sums)[LeapfrogSums::kKinetic] +
+                                       s.energy.stored + c.system.contactPotential()));
       }
       c.system.commitContact();
 
       // Work of the supports on prescribed dofs: the reaction M a + F_int - F_ext there, with
       // the acceleration of the prescribed motion, (p(t_{n+2}) - 2 p(t_{n+1}) + p(t_n)) / dt^2.
-      double& supportWork = sums[kSupportWork];
+      double& supportWork = sums[LeapfrogSums::kSupportWork];
       if (!s.constrainedRows.empty()) {
         s.prescribedRowValues(next + dt, prescribedAhead);
         const auto r = reaction.getLocalViewHost(Tpetra::Access::ReadWrite);
@@ -277,10 +278,10 @@ public:
       // energy of a linear lattice is conserved exactly (the mean velocity's is off by
       // (omega dt / 2)^2). Every step has it: an instability shows first as energy from nowhere.
       const Sums totals = overRanks(sums);
-      s.energy.externalWork += totals[kExternalWork];
-      s.energy.damping += totals[kDampingWork];
-      s.energy.externalWork += totals[kSupportWork];
-      s.energy.kinetic = 0.5 * totals[kKinetic];
+      s.energy.externalWork += totals[LeapfrogSums::kExternalWork];
+      s.energy.damping += totals[LeapfrogSums::kDampingWork];
+      s.energy.externalWork += totals[LeapfrogSums::kSupportWork];
+      s.energy.kinetic = 0.5 * totals[LeapfrogSums::kKinetic];
       s.write(n + 1, steps, next, internal);
       s.stopIfUnstable("Central Difference", n + 1, steps, next, dt, internal);
       s.checkpointOrStop(n + 1, steps, next, dt, internal, addState);
