@@ -385,6 +385,11 @@ KOKKOS_INLINE_FUNCTION auto dofValues(const Vector& overlap) {
   return Kokkos::subview(overlap.getLocalViewDevice(Tpetra::Access::ReadOnly), Kokkos::ALL(), 0);
 }
 
+/// The owned dofs of a force vector as one contiguous array, for the kernels to add to.
+auto dofValuesToAdd(Vector& force) {
+  return Kokkos::subview(force.getLocalViewDevice(Tpetra::Access::ReadWrite), Kokkos::ALL(), 0);
+}
+
 /// Reads a link's six dofs from the gathered dofs x.
 template <class Dofs>
 KOKKOS_INLINE_FUNCTION void gatherDofs(const LinkEnds& ends, const Dofs& x, double d[6]) {
@@ -425,7 +430,7 @@ MPI_Comm LinkSystem::mpiComm() const {
   return *Teuchos::rcp_dynamic_cast<const Teuchos::MpiComm<int>>(comm_, true)->getRawMpiComm();
 }
 
-double LinkSystem::explicitLinkForces(const Vector& d, Vector& force, bool check) const {
+double LinkSystem::explicitLinkForces(const Vector& d, Vector& force, int* failing) const {
   gather(d);
   force.putScalar(0.0);
   const auto nodes = linkNodes_;
@@ -435,15 +440,16 @@ double LinkSystem::explicitLinkForces(const Vector& d, Vector& force, bool check
   const int numOwned = numOwnedNodes_;
   const auto halves = nodeHalfAngles(*overlapDisplacement_);
   const auto x = dofValues(*overlapDisplacement_);
-  const auto f =
-      Kokkos::subview(force.getLocalViewDevice(Tpetra::Access::ReadWrite), Kokkos::ALL(), 0);
+  const auto f = dofValuesToAdd(force);
   // Links that reach P >= 1 take a slot of failureList_; when there are more of them than
   // slots, the pass runs again with room for all (rare: a step breaks few links).
+  const bool check = failing != nullptr;
   for (;;) {
     const auto list = failureList_;
     const auto count = failureCount_;
     const int capacity = static_cast<int>(list.extent(0));
-    Kokkos::deep_copy(count, 0);
+    if (check)
+      Kokkos::deep_copy(count, 0);
     double energy = 0.0;
     Kokkos::parallel_reduce(
         check ? "link forces and fracture criterion" : "link forces",
@@ -460,15 +466,17 @@ double LinkSystem::explicitLinkForces(const Vector& d, Vector& force, bool check
                                      local, check ? &strains : nullptr);
           if (state & kCountsEnergy) {
             sum += w;
-            const LinkThresholds threshold = thresholds(k);
-            if (check && fractureIndexMayReachOne(strains, dofs[2], dofs[5], threshold.strain,
-                                                  threshold.rotation)) {
-              const double index =
-                  fractureIndex(strains, dofs[2], dofs[5], threshold.strain, threshold.rotation);
-              if (index >= 1.0) {
-                const int slot = Kokkos::atomic_fetch_add(&count(), 1);
-                if (slot < capacity)
-                  list(slot) = {k, index, w};
+            if (check) {
+              const LinkThresholds threshold = thresholds(k);
+              if (fractureIndexMayReachOne(strains, dofs[2], dofs[5], threshold.strain,
+                                           threshold.rotation)) {
+                const double index =
+                    fractureIndex(strains, dofs[2], dofs[5], threshold.strain, threshold.rotation);
+                if (index >= 1.0) {
+                  const int slot = Kokkos::atomic_fetch_add(&count(), 1);
+                  if (slot < capacity)
+                    list(slot) = {k, index, w};
+                }
               }
             }
           }
@@ -477,18 +485,17 @@ double LinkSystem::explicitLinkForces(const Vector& d, Vector& force, bool check
         energy);
     if (!check)
       return energy;
-    int found = 0;
-    Kokkos::deep_copy(found, count);
-    if (found <= capacity)
+    Kokkos::deep_copy(*failing, count);
+    if (*failing <= capacity)
       return energy;
-    failureList_ = Kokkos::View<Failure*, DeviceType>("failing links", 2 * found);
+    failureList_ = Kokkos::View<Failure*, DeviceType>("failing links", 2 * *failing);
     force.putScalar(0.0);
   }
 }
 
 double LinkSystem::internalForce(const Vector& d, Vector& force) const {
   TimedScope timed(runTimes_, RunTimes::Forces);
-  const double energy = explicitLinkForces(d, force, false);
+  const double energy = explicitLinkForces(d, force, nullptr);
   addContact(d, force, nullptr);
   double total = 0.0;
   Teuchos::reduceAll(*comm_, Teuchos::REDUCE_SUM, 1, &energy, &total);
@@ -504,10 +511,9 @@ double LinkSystem::internalForceCheckingFracture(const Vector& d, Vector& force,
 }
 
 double LinkSystem::linkForceCheckingFracture(const Vector& d, Vector& force, int& failures) const {
-  double sums[2] = {explicitLinkForces(d, force, true), 0.0}; // stored energy, failing links
   int found = 0;
-  Kokkos::deep_copy(found, failureCount_);
-  sums[1] = found;
+  const double energy = explicitLinkForces(d, force, &found);
+  const double sums[2] = {energy, static_cast<double>(found)}; // stored energy, failing links
   double total[2] = {0.0, 0.0};
   Teuchos::reduceAll(*comm_, Teuchos::REDUCE_SUM, 2, sums, total);
   failures = static_cast<int>(total[1]);
@@ -575,8 +581,7 @@ double LinkSystem::internalForceAndTangent(const Vector& d, Vector& force,
   double energy = 0.0;
   {
     const auto x = dofValues(*overlapDisplacement_);
-    const auto f =
-        Kokkos::subview(force.getLocalViewDevice(Tpetra::Access::ReadWrite), Kokkos::ALL(), 0);
+    const auto f = dofValuesToAdd(force);
     const auto values = tangent.getLocalMatrixDevice().values;
     Kokkos::parallel_reduce(
         "link forces and tangents", Kokkos::RangePolicy<ExecutionSpace>(0, nodes.extent(0)),
@@ -629,8 +634,7 @@ void LinkSystem::stressAveragedForce(const Vector& dOld, const Vector& dNew, dou
   {
     const auto x = dofValues(*overlapDisplacement_);
     const auto xOld = dofValues(*overlapPrevious_);
-    const auto f =
-        Kokkos::subview(force.getLocalViewDevice(Tpetra::Access::ReadWrite), Kokkos::ALL(), 0);
+    const auto f = dofValuesToAdd(force);
     decltype(tangent->getLocalMatrixDevice().values) values;
     if (withTangent)
       values = tangent->getLocalMatrixDevice().values;

@@ -235,9 +235,9 @@ private:
   /// Fills halfAngles_ from a gathered (owned and ghost) displacement vector and returns it.
   Kokkos::View<const HalfAngle*, DeviceType> nodeHalfAngles(const Vector& overlap) const;
   /// The explicit force pass of internalForce() and internalForceCheckingFracture() over the
-  /// links (no contact); returns this rank's share of the stored energy and, when `check`,
-  /// fills failureList_ (collective only through the caller).
-  double explicitLinkForces(const Vector& d, Vector& force, bool check) const;
+  /// links (no contact); returns this rank's share of the stored energy and, when `failing` is
+  /// not null, checks fracture: fills failureList_ and sets *failing to this rank's count.
+  double explicitLinkForces(const Vector& d, Vector& force, int* failing) const;
 };
 
 } // namespace fracsim
