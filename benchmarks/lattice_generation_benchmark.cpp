@@ -26,7 +26,7 @@ void VoronoiLattice(benchmark::State& state) {
     Lattice lattice = clippedVoronoi(randomNuclei(box, 0.002, 0.001, 1), box);
     completeLattice(lattice, 0.1, 2400.0, false);
     cells = lattice.numNodes();
-    benchmark::DoNotOptimize(lattice.linkLength.data());
+    benchmark::DoNotOptimize(lattice.mass.data());
   }
   state.SetItemsProcessed(static_cast<int64_t>(state.iterations()) * cells);
   state.counters["cells"] = cells;

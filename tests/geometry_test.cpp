@@ -170,11 +170,11 @@ TEST(Regular, SquareLatticeHasExactCountsLengthsAndMasses) {
   ASSERT_EQ(lattice.numNodes(), nx * ny);
   ASSERT_EQ(lattice.numLinks(), (nx - 1) * ny + nx * (ny - 1)); // no diagonal links
   for (int k = 0; k < lattice.numLinks(); ++k) {
-    EXPECT_NEAR(lattice.linkLength[k], s, 1e-15);
+    EXPECT_NEAR(lattice.linkLength(k), s, 1e-15);
     EXPECT_NEAR(lattice.facetLength[k], s, 1e-14);
-    EXPECT_NEAR(lattice.linkArea[k], s * t, 1e-15);
-    EXPECT_NEAR(lattice.linkSecondMoment[k], t * s * s * s / 12.0, 1e-20);
-    const double angle = lattice.linkOrientation[k];
+    EXPECT_NEAR(lattice.linkArea(k), s * t, 1e-15);
+    EXPECT_NEAR(lattice.linkSecondMoment(k), t * s * s * s / 12.0, 1e-20);
+    const double angle = lattice.linkOrientation(k);
     EXPECT_TRUE(std::abs(angle) < 1e-12 || std::abs(angle - M_PI / 2) < 1e-12) << angle;
   }
   for (int c = 0; c < lattice.numNodes(); ++c) {
@@ -196,7 +196,7 @@ TEST(Regular, TriangularLatticeHasExactCountsLengthsAndFacets) {
   ASSERT_EQ(lattice.numLinks(), even * (nx - 1) + odd * (nx - 2) + (ny - 1) * 2 * (nx - 1));
   int interior = 0;
   for (int k = 0; k < lattice.numLinks(); ++k) {
-    EXPECT_NEAR(lattice.linkLength[k], s, 1e-15);
+    EXPECT_NEAR(lattice.linkLength(k), s, 1e-15);
     const Point2& a = lattice.nucleus[lattice.linkNode1[k]];
     const Point2& b = lattice.nucleus[lattice.linkNode2[k]];
     const Point2 mid{0.5 * (a.x + b.x), 0.5 * (a.y + b.y)};

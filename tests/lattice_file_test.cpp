@@ -61,8 +61,10 @@ TEST(LatticeFile, RoundTripsAVoronoiLatticeExactly) {
   EXPECT_EQ(copy.linkNode1, original.linkNode1);
   EXPECT_EQ(copy.linkNode2, original.linkNode2);
   EXPECT_EQ(copy.facetLength, original.facetLength);
-  EXPECT_EQ(copy.linkLength, original.linkLength);
-  EXPECT_EQ(copy.linkSecondMoment, original.linkSecondMoment);
+  for (int k = 0; k < copy.numLinks(); ++k) {
+    EXPECT_EQ(copy.linkLength(k), original.linkLength(k));
+    EXPECT_EQ(copy.linkSecondMoment(k), original.linkSecondMoment(k));
+  }
   EXPECT_EQ(copy.criticalStrain, original.criticalStrain);
   EXPECT_EQ(copy.criticalRotation, original.criticalRotation);
 }

@@ -41,20 +41,6 @@ Point2 polygonCentroid(const Point2* v, int n) {
 
 void completeLattice(Lattice& lattice, double thickness, double density, bool keepMasses) {
   lattice.thickness = thickness;
-  const int numLinks = lattice.numLinks();
-  lattice.linkLength.resize(numLinks);
-  lattice.linkOrientation.resize(numLinks);
-  lattice.linkArea.resize(numLinks);
-  lattice.linkSecondMoment.resize(numLinks);
-  for (int k = 0; k < numLinks; ++k) {
-    const Point2& p1 = lattice.nucleus[lattice.linkNode1[k]];
-    const Point2& p2 = lattice.nucleus[lattice.linkNode2[k]];
-    const double h = lattice.facetLength[k];
-    lattice.linkLength[k] = std::hypot(p2.x - p1.x, p2.y - p1.y);
-    lattice.linkOrientation[k] = std::atan2(p2.y - p1.y, p2.x - p1.x);
-    lattice.linkArea[k] = h * thickness;
-    lattice.linkSecondMoment[k] = thickness * h * h * h / 12.0;
-  }
   if (keepMasses)
     return;
   const int numNodes = lattice.numNodes();

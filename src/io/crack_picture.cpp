@@ -30,7 +30,7 @@ void sharedFacet(const Lattice& lattice, int k, Point2 ends[2]) {
   const Point2* va = lattice.polygonVertex.data() + lattice.polygonOffset[a];
   const Point2* vb = lattice.polygonVertex.data() + lattice.polygonOffset[b];
   const int na = lattice.numCellVertices(a), nb = lattice.numCellVertices(b);
-  const double tolerance = 1e-9 * lattice.linkLength[k];
+  const double tolerance = 1e-9 * lattice.linkLength(k);
   auto isVertexOfB = [&](const Point2& p) {
     for (int j = 0; j < nb; ++j)
       if (std::abs(vb[j].x - p.x) <= tolerance && std::abs(vb[j].y - p.y) <= tolerance)
@@ -46,7 +46,7 @@ void sharedFacet(const Lattice& lattice, int k, Point2 ends[2]) {
     }
   }
   const Point2 &A = lattice.nucleus[a], &B = lattice.nucleus[b];
-  const double half = 0.5 * lattice.facetLength[k], angle = lattice.linkOrientation[k];
+  const double half = 0.5 * lattice.facetLength[k], angle = lattice.linkOrientation(k);
   const double nx = -std::sin(angle), ny = std::cos(angle);
   ends[0] = {0.5 * (A.x + B.x) - half * nx, 0.5 * (A.y + B.y) - half * ny};
   ends[1] = {0.5 * (A.x + B.x) + half * nx, 0.5 * (A.y + B.y) + half * ny};

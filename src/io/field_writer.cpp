@@ -291,13 +291,19 @@ FieldWriter::FieldWriter(MPI_Comm comm, const std::string& h5Path, const std::st
                            row[0] = lattice.linkNode1[link(i)];
                            row[1] = lattice.linkNode2[link(i)];
                          }));
-  writeRowsInPieces<double>(group, "link_length", 1, s.links, linkValue(lattice.linkLength));
+  auto derivedLinkValue = [&](double (Lattice::*field)(int) const) {
+    return rowsBy<double>(1, [&lattice, field, link](long long i, double* row) {
+      row[0] = (lattice.*field)(link(i));
+    });
+  };
+  writeRowsInPieces<double>(group, "link_length", 1, s.links,
+                            derivedLinkValue(&Lattice::linkLength));
   writeRowsInPieces<double>(group, "facet_length", 1, s.links, linkValue(lattice.facetLength));
   writeRowsInPieces<double>(group, "link_orientation", 1, s.links,
-                            linkValue(lattice.linkOrientation));
-  writeRowsInPieces<double>(group, "link_area", 1, s.links, linkValue(lattice.linkArea));
+                            derivedLinkValue(&Lattice::linkOrientation));
+  writeRowsInPieces<double>(group, "link_area", 1, s.links, derivedLinkValue(&Lattice::linkArea));
   writeRowsInPieces<double>(group, "link_second_moment", 1, s.links,
-                            linkValue(lattice.linkSecondMoment));
+                            derivedLinkValue(&Lattice::linkSecondMoment));
   const hid_t scalar = H5Screate(H5S_SCALAR);
   const hid_t attribute =
       H5Acreate2(group, "thickness", H5T_NATIVE_DOUBLE, scalar, H5P_DEFAULT, H5P_DEFAULT);

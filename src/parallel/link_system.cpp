@@ -86,13 +86,13 @@ LinkSystem::LinkSystem(const Lattice& lattice, const Material& material,
   for (int i = 0; i < numLocalLinks; ++i) {
     const int k = localLinks_[i];
     nodesHost(i) = {localIndex[lattice.linkNode1[k]], localIndex[lattice.linkNode2[k]]};
-    const double angle = lattice.linkOrientation[k];
-    sectionHost(i) = {lattice.linkLength[k],
+    const double angle = lattice.linkOrientation(k);
+    sectionHost(i) = {lattice.linkLength(k),
                       std::cos(angle),
                       std::sin(angle),
-                      E * lattice.linkArea[k],
-                      G * material.shearCorrection * lattice.linkArea[k],
-                      E * lattice.linkSecondMoment[k]};
+                      E * lattice.linkArea(k),
+                      G * material.shearCorrection * lattice.linkArea(k),
+                      E * lattice.linkSecondMoment(k)};
     stateHost(i) = kIntact | (owner[lattice.linkNode1[k]] == rank ? kCountsEnergy : 0);
   }
   Kokkos::deep_copy(linkNodes_, nodesHost);
@@ -103,7 +103,7 @@ LinkSystem::LinkSystem(const Lattice& lattice, const Material& material,
 
   double stiffness = 0.0;
   for (int k = 0; k < lattice.numLinks(); ++k)
-    stiffness += E * lattice.linkArea[k] / lattice.linkLength[k];
+    stiffness += E * lattice.linkArea(k) / lattice.linkLength(k);
   typicalStiffness_ =
       lattice.numLinks() > 0 ? stiffness / lattice.numLinks() : E * lattice.thickness;
 }

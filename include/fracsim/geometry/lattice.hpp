@@ -2,6 +2,7 @@
 // The discrete model's geometry: rigid cells, one node at each nucleus, and the beam links
 // between neighbouring cells (MODEL.md section 1). Plain data, no Trilinos, no CGAL.
 
+#include <cmath>
 #include <cstdint>
 #include <vector>
 
@@ -48,11 +49,7 @@ struct Lattice {
   // One entry per link, from node linkNode1 to node linkNode2.
   std::vector<int> linkNode1;
   std::vector<int> linkNode2;
-  std::vector<double> linkLength;       ///< reference length l = |X2 - X1| [m]
-  std::vector<double> facetLength;      ///< shared facet length h [m]
-  std::vector<double> linkOrientation;  ///< angle of the axis e = (X2 - X1)/l from the x axis [rad]
-  std::vector<double> linkArea;         ///< A = h t [m^2]
-  std::vector<double> linkSecondMoment; ///< I = t h^3 / 12 [m^4]
+  std::vector<double> facetLength; ///< shared facet length h [m]
 
   /// Per-link fracture thresholds given by File geometry; empty when drawn at random.
   std::vector<double> criticalStrain;
@@ -62,6 +59,26 @@ struct Lattice {
   int numNodes() const { return static_cast<int>(nucleus.size()); }
   /// Number of links.
   int numLinks() const { return static_cast<int>(linkNode1.size()); }
+  // What follows from the nuclei, the facet and the thickness is computed, not stored: four
+  // arrays per link were a tenth of an explicit run's memory.
+  /// Reference length l = |X2 - X1| of link k [m].
+  double linkLength(int k) const {
+    const Point2 &p1 = nucleus[linkNode1[k]], &p2 = nucleus[linkNode2[k]];
+    return std::hypot(p2.x - p1.x, p2.y - p1.y);
+  }
+  /// Angle of link k's axis e = (X2 - X1)/l from the x axis [rad].
+  double linkOrientation(int k) const {
+    const Point2 &p1 = nucleus[linkNode1[k]], &p2 = nucleus[linkNode2[k]];
+    return std::atan2(p2.y - p1.y, p2.x - p1.x);
+  }
+  /// Section A = h t of link k [m^2].
+  double linkArea(int k) const { return facetLength[k] * thickness; }
+  /// Second moment I = t h^3 / 12 of link k [m^4].
+  double linkSecondMoment(int k) const {
+    const double h = facetLength[k];
+    return thickness * h * h * h / 12.0;
+  }
+
   /// Whether cells carry polygons (Voronoi and Regular geometry do, File geometry does not).
   bool hasPolygons() const { return !polygonOffset.empty(); }
   /// Number of polygon vertices of cell c.
@@ -70,9 +87,9 @@ struct Lattice {
   }
 };
 
-/// Fills the link lengths, orientations and sections from the nuclei, facets and thickness, and
-/// the cell masses and rotary inertias from the cell areas and polar moments (density in kg/m^3).
-/// File geometry keeps the masses it was given: pass keepMasses = true.
+/// Sets the thickness (which, with the nuclei and facets, gives the link geometry) and the cell
+/// masses and rotary inertias from the cell areas and polar moments (density in kg/m^3). File
+/// geometry keeps the masses it was given: pass keepMasses = true.
 void completeLattice(Lattice& lattice, double thickness, double density, bool keepMasses);
 
 /// Polygon area (counter-clockwise positive) in m^2.
