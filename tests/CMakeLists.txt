@@ -32,6 +32,7 @@ fracsim_unit_test(dynamics_test dynamics_test.cpp)
 fracsim_unit_test(fracture_test fracture_test.cpp MPI)
 fracsim_unit_test(contact_test contact_test.cpp MPI)
 fracsim_unit_test(failure_test failure_test.cpp MPI)
+fracsim_unit_test(dof_map_test dof_map_test.cpp MPI)
 # The reduced decks of tests/regression against their stored key numbers (issue 6).
 fracsim_unit_test(regression_test regression_test.cpp MPI)
 

@@ -21,12 +21,29 @@ namespace fracsim {
 
 Teuchos::RCP<const Map> dofMap(const std::vector<int>& nodes,
                                const Teuchos::RCP<const Comm>& comm) {
+  // When the ranks' nodes are consecutive blocks in rank order (always on one rank), the map is
+  // Tpetra's contiguous one, which stores no list of ids and no global-to-local table (16 bytes
+  // per dof otherwise).
+  const long long count = static_cast<long long>(nodes.size());
+  bool consecutive = true;
+  for (std::size_t i = 1; i < nodes.size() && consecutive; ++i)
+    consecutive = nodes[i] == nodes[i - 1] + 1;
+  long long before = 0;
+  const MPI_Comm mpi =
+      *Teuchos::rcp_dynamic_cast<const Teuchos::MpiComm<int>>(comm, true)->getRawMpiComm();
+  MPI_Exscan(&count, &before, 1, MPI_LONG_LONG, MPI_SUM, mpi);
+  if (comm->getRank() == 0)
+    before = 0;
+  int blocks = consecutive && (nodes.empty() || nodes.front() == before) ? 1 : 0;
+  MPI_Allreduce(MPI_IN_PLACE, &blocks, 1, MPI_INT, MPI_MIN, mpi);
+  const auto invalid = Teuchos::OrdinalTraits<Tpetra::global_size_t>::invalid();
+  if (blocks == 1)
+    return Teuchos::rcp(new Map(invalid, 3 * nodes.size(), 0, comm));
   std::vector<GlobalOrdinal> dofs;
   dofs.reserve(3 * nodes.size());
   for (int node : nodes)
     for (int d = 0; d < 3; ++d)
       dofs.push_back(3 * static_cast<GlobalOrdinal>(node) + d);
-  const auto invalid = Teuchos::OrdinalTraits<Tpetra::global_size_t>::invalid();
   return Teuchos::rcp(new Map(invalid, Teuchos::ArrayView<const GlobalOrdinal>(dofs), 0, comm));
 }
 
