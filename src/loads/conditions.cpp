@@ -4,6 +4,7 @@
 #include "fracsim/io/parameters.hpp"
 #include "fracsim/loads/region.hpp"
 
+#include <algorithm>
 #include <sstream>
 
 namespace fracsim {
@@ -151,7 +152,14 @@ OwnedConditions::OwnedConditions(const Conditions& conditions, const std::vector
       if (ownedRow[node] >= 0)
         for (int dof = 0; dof < 3; ++dof)
           loadTerms_.push_back(
-              {3 * ownedRow[node] + dof, static_cast<int>(k), loads[k].totalForce[dof]});
+              {3 * ownedRow[node] + dof, static_cast<int>(k), loads[k].totalForce[dof], 0});
+  for (const LoadTerm& term : loadTerms_)
+    loadedRows_.push_back(term.row);
+  std::sort(loadedRows_.begin(), loadedRows_.end());
+  loadedRows_.erase(std::unique(loadedRows_.begin(), loadedRows_.end()), loadedRows_.end());
+  for (LoadTerm& term : loadTerms_)
+    term.slot = static_cast<int>(
+        std::lower_bound(loadedRows_.begin(), loadedRows_.end(), term.row) - loadedRows_.begin());
   std::vector<PrescribedTerm> rowTerm(3 * ownedNodes.size(), PrescribedTerm{-1, 0.0});
   const auto& dirichlet = conditions.dirichlet;
   for (std::size_t k = 0; k < dirichlet.size(); ++k)
@@ -167,13 +175,25 @@ OwnedConditions::OwnedConditions(const Conditions& conditions, const std::vector
     }
 }
 
-void OwnedConditions::addExternalForces(double t, double* forces) const {
+std::vector<double> OwnedConditions::loadShares(double t) const {
   const auto& loads = conditions_.loads;
   std::vector<double> share(loads.size());
   for (std::size_t k = 0; k < loads.size(); ++k) // each node's share, as the load defines it
     share[k] = loads[k].function(t) / static_cast<double>(loads[k].nodes.size());
+  return share;
+}
+
+void OwnedConditions::addExternalForces(double t, double* forces) const {
+  const std::vector<double> share = loadShares(t);
   for (const LoadTerm& term : loadTerms_)
     forces[term.row] += share[term.load] * term.factor;
+}
+
+void OwnedConditions::loadedRowForces(double t, std::vector<double>& forces) const {
+  const std::vector<double> share = loadShares(t);
+  forces.assign(loadedRows_.size(), 0.0);
+  for (const LoadTerm& term : loadTerms_)
+    forces[term.slot] += share[term.load] * term.factor;
 }
 
 void OwnedConditions::prescribedValues(double t, std::vector<double>& values) const {

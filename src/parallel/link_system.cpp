@@ -265,6 +265,33 @@ std::vector<double> LinkSystem::gatherGlobal(const Vector& owned) const {
   return global;
 }
 
+namespace {
+
+/// The global dof of owned row `row`.
+std::size_t globalDofOfRow(const std::vector<int>& ownedNodes, int row) {
+  return 3 * static_cast<std::size_t>(ownedNodes[static_cast<std::size_t>(row / 3)]) + row % 3;
+}
+
+} // namespace
+
+std::vector<double> LinkSystem::scatterOwnedRows(const std::vector<double>& global,
+                                                 const std::vector<int>& rows) const {
+  std::vector<double> values(rows.size());
+  for (std::size_t i = 0; i < rows.size(); ++i)
+    values[i] = global[globalDofOfRow(ownedNodes_, rows[i])];
+  return values;
+}
+
+std::vector<double> LinkSystem::gatherGlobalRows(const std::vector<int>& rows,
+                                                 const std::vector<double>& values) const {
+  std::vector<double> global(3 * static_cast<std::size_t>(lattice_.numNodes()), 0.0);
+  for (std::size_t i = 0; i < rows.size(); ++i)
+    global[globalDofOfRow(ownedNodes_, rows[i])] = values[i];
+  MPI_Allreduce(MPI_IN_PLACE, global.data(), static_cast<int>(global.size()), MPI_DOUBLE, MPI_SUM,
+                mpiComm());
+  return global;
+}
+
 const CrsGraph* LinkSystem::jacobianGraph() const {
   if (graph_ == Teuchos::null)
     buildGraph();

@@ -17,6 +17,7 @@
 #include "fracsim/time/dynamic_state.hpp"
 #include "fracsim/time/fracture_state.hpp"
 
+#include <algorithm>
 #include <array>
 #include <cmath>
 #include <memory>
@@ -34,6 +35,59 @@ struct LeapfrogSums {
   static constexpr int kSupportWork = 3; ///< not summed by the update: the caller adds it
 };
 
+/// The external forces of the owned rows a load acts on at t_n and t_{n+1}: the other rows have
+/// none, so that a lattice loaded on its edge does not carry two force vectors of every dof.
+/// On the host for the supports' reactions, on the device for the velocity update.
+struct RowLoads {
+  using Values = Kokkos::View<double*, DeviceType>;
+  const std::vector<int>& rows;        ///< the loaded rows, ascending
+  Kokkos::View<int*, DeviceType> slot; ///< per owned row, its place in `rows` or -1; empty
+                                       ///< without loads
+  std::vector<double> now, next;       ///< F_ext(t_n), F_ext(t_{n+1}) at `rows`
+  Values nowDevice, nextDevice;
+
+  RowLoads(const DynamicState& s, int numRows)
+      : rows(s.loadedRows()), slot("load slot", rows.empty() ? 0 : numRows),
+        nowDevice("loads at t_n", rows.size()), nextDevice("loads at t_n+1", rows.size()) {
+    if (rows.empty())
+      return;
+    const auto host = Kokkos::create_mirror_view(slot);
+    Kokkos::deep_copy(host, -1);
+    for (std::size_t i = 0; i < rows.size(); ++i)
+      host(rows[i]) = static_cast<int>(i);
+    Kokkos::deep_copy(slot, host);
+  }
+  /// F_ext(t_n) at time t (the start, or a restart's value in `now`).
+  void setNow(const DynamicState& s, double t) {
+    s.loadedRowForces(t, now);
+    copyToDevice(now, nowDevice);
+  }
+  void copyNowToDevice() { copyToDevice(now, nowDevice); }
+  /// F_ext(t_{n+1}) at time t.
+  void setNext(const DynamicState& s, double t) {
+    s.loadedRowForces(t, next);
+    copyToDevice(next, nextDevice);
+  }
+  /// t_{n+1} becomes t_n.
+  void advance() {
+    std::swap(now, next);
+    std::swap(nowDevice, nextDevice);
+  }
+  /// Place of owned row `row` in `rows`, or -1.
+  int slotOf(int row) const {
+    const auto it = std::lower_bound(rows.begin(), rows.end(), row);
+    return it != rows.end() && *it == row ? static_cast<int>(it - rows.begin()) : -1;
+  }
+
+private:
+  static void copyToDevice(const std::vector<double>& values, const Values& device) {
+    Kokkos::deep_copy(
+        device,
+        Kokkos::View<const double*, Kokkos::HostSpace, Kokkos::MemoryTraits<Kokkos::Unmanaged>>(
+            values.data(), values.size()));
+  }
+};
+
 /// The leapfrog's velocity update of every owned row in one pass, in place, with the energy
 /// terms of the step summed on the way (a fifth of an explicit run went to separate vector
 /// updates):
@@ -47,17 +101,25 @@ template <bool WithMean> struct LeapfrogUpdate : LeapfrogSums {
   using size_type = int;
   const unsigned value_count = 3;
 
-  ConstView external, nextExternal, internal, damping, mass, inverseMass;
-  View velocity;     ///< v_{n+1/2} in, v_{n+3/2} out
-  View acceleration; ///< a out
-  View mean;         ///< the mean velocity out, with WithMean
+  ConstView internal, damping, mass, inverseMass;
+  Kokkos::View<const int*, DeviceType> loadSlot;                  ///< RowLoads::slot
+  Kokkos::View<const double*, DeviceType> external, nextExternal; ///< at the loaded rows
+  View velocity;                                                  ///< v_{n+1/2} in, v_{n+3/2} out
+  View acceleration;                                              ///< a out
+  View mean; ///< the mean velocity out, with WithMean
   double dt;
-  bool damped;
+  bool damped, loaded;
 
   KOKKOS_INLINE_FUNCTION void operator()(const int row, double sums[]) const {
+    double load = 0.0, nextLoad = 0.0;
+    const int slot = loaded ? loadSlot(row) : -1;
+    if (slot >= 0) {
+      load = external(slot);
+      nextLoad = nextExternal(slot);
+    }
     const double p = velocity(row, 0);
     const double c = damped ? damping(row, 0) : 0.0;
-    const double a = inverseMass(row, 0) * ((nextExternal(row, 0) - internal(row, 0)) - c);
+    const double a = inverseMass(row, 0) * ((nextLoad - internal(row, 0)) - c);
     const double v = p + dt * a;
     acceleration(row, 0) = a;
     velocity(row, 0) = v;
@@ -65,7 +127,8 @@ template <bool WithMean> struct LeapfrogUpdate : LeapfrogSums {
       mean(row, 0) = 0.5 * p + 0.5 * v;
     const double increment = dt * p;
     sums[kKinetic] += mass(row, 0) * p * v;
-    sums[kExternalWork] += (0.5 * external(row, 0) + 0.5 * nextExternal(row, 0)) * increment;
+    if (slot >= 0) // elsewhere the term is 0 and adding it changes no sum
+      sums[kExternalWork] += (0.5 * load + 0.5 * nextLoad) * increment;
     sums[kDampingWork] += c * increment;
   }
   KOKKOS_INLINE_FUNCTION void init(double sums[]) const {
@@ -123,22 +186,32 @@ public:
     const auto& map = c.system.ownedMap();
     // Every vector of the loop is allocated here, once, and no more than the step needs: the
     // half-step velocity is updated in place (v_{n+1/2} between steps), the acceleration goes to
-    // s.a, the damping force exists only with damping, and a copy of v_{n+1/2} is made only in
-    // steps that break links (they update the velocity twice).
+    // s.a, the damping force exists only with damping, external forces and reactions only at
+    // the rows that have them, and a copy of v_{n+1/2} is made only in steps that break links
+    // (they update the velocity twice).
     const bool damped = s.damped();
-    Vector internal(map), reaction(map), externalA(map), externalB(map), halfVelocity(map);
+    Vector internal(map), halfVelocity(map);
     std::unique_ptr<Vector> damping = damped ? std::make_unique<Vector>(map) : nullptr;
     std::unique_ptr<Vector> halfBeforeBreaks;
-    Vector* external = &externalA; // F_ext(t_n); *nextExternal is F_ext(t_{n+1})
-    Vector* nextExternal = &externalB;
-    std::vector<double> prescribedNext, prescribedAhead, nextReaction(s.constrainedRows.size()),
-        constrainedHalf(s.constrainedRows.size());
+    RowLoads loads(s, static_cast<int>(map->getNodeNumElements()));
+    const std::size_t numConstrained = s.constrainedRows.size();
+    std::vector<double> prescribedNext, prescribedAhead, reaction(numConstrained),
+        constrainedHalf(numConstrained);
+    std::vector<int> constrainedLoadSlot(numConstrained);
+    for (std::size_t i = 0; i < numConstrained; ++i)
+      constrainedLoadSlot[i] = loads.slotOf(s.constrainedRows[i]);
 
     s.energy.stored = c.system.internalForce(s.d, internal);
     c.system.commitContact();
-    s.externalForce(0.0, *external);
+    loads.setNow(s, 0.0);
     // a_0 = M^-1 (F_ext - F_int - C v) at the free dofs.
-    s.a.update(1.0, *external, -1.0, internal, 0.0);
+    s.a.update(-1.0, internal, 0.0);
+    {
+      const auto av = s.a.getLocalViewHost(Tpetra::Access::ReadWrite);
+      const auto fi = internal.getLocalViewHost(Tpetra::Access::ReadOnly);
+      for (std::size_t i = 0; i < loads.rows.size(); ++i)
+        av(loads.rows[i], 0) = loads.now[i] - fi(loads.rows[i], 0);
+    }
     if (damped) {
       s.dampingForce(s.v, *damping);
       s.a.update(-1.0, *damping, 1.0);
@@ -151,8 +224,11 @@ public:
       const Checkpoint& k = *c.restart;
       first = s.restoreShared(k, dt, steps);
       c.system.scatterOwned(requiredState(k, k.halfVelocity, "half_velocity"), halfVelocity);
-      c.system.scatterOwned(requiredState(k, k.external, "external_force"), *external);
-      c.system.scatterOwned(requiredState(k, k.reaction, "reaction"), reaction);
+      loads.now =
+          c.system.scatterOwnedRows(requiredState(k, k.external, "external_force"), loads.rows);
+      loads.copyNowToDevice();
+      reaction =
+          c.system.scatterOwnedRows(requiredState(k, k.reaction, "reaction"), s.constrainedRows);
     } else {
       s.initialEnergy = s.currentEnergy().held();
       s.write(0, steps, 0.0, internal);
@@ -160,8 +236,8 @@ public:
     // The leapfrog's own state beside the shared one.
     auto addState = [&](Checkpoint& k) {
       k.halfVelocity = c.system.gatherGlobal(halfVelocity);
-      k.external = c.system.gatherGlobal(*external);
-      k.reaction = c.system.gatherGlobal(reaction);
+      k.external = c.system.gatherGlobalRows(loads.rows, loads.now);
+      k.reaction = c.system.gatherGlobalRows(s.constrainedRows, reaction);
     };
 
     // v_{n+3/2} from v_{n+1/2} (in halfVelocity, in place) and the forces at t_{n+1}, all rows
@@ -169,8 +245,10 @@ public:
     // step's energy terms (LeapfrogSums' indices; the support work is the caller's).
     using Sums = std::array<double, 4>;
     auto runPass = [&](auto& update) {
-      update.external = external->getLocalViewDevice(Tpetra::Access::ReadOnly);
-      update.nextExternal = nextExternal->getLocalViewDevice(Tpetra::Access::ReadOnly);
+      update.loadSlot = loads.slot;
+      update.external = loads.nowDevice;
+      update.nextExternal = loads.nextDevice;
+      update.loaded = !loads.rows.empty();
       update.internal = internal.getLocalViewDevice(Tpetra::Access::ReadOnly);
       if (damped)
         update.damping = damping->getLocalViewDevice(Tpetra::Access::ReadOnly);
@@ -227,7 +305,7 @@ public:
       s.energy.stored = c.fracture.enabled()
                             ? c.system.internalForceCheckingFracture(s.d, internal, failing)
                             : c.system.internalForce(s.d, internal);
-      s.externalForce(next, *nextExternal);
+      loads.setNext(s, next);
       if (damped)
         s.dampingForce(halfVelocity, *damping);
       const bool fieldStep = s.isFieldStep(n + 1, steps);
@@ -257,21 +335,21 @@ public:
       double& supportWork = sums[LeapfrogSums::kSupportWork];
       if (!s.constrainedRows.empty()) {
         s.prescribedRowValues(next + dt, prescribedAhead);
-        const auto r = reaction.getLocalViewHost(Tpetra::Access::ReadWrite);
         const auto m = s.mass.getLocalViewHost(Tpetra::Access::ReadOnly);
         const auto dv = s.d.getLocalViewHost(Tpetra::Access::ReadOnly);
         const auto fi = internal.getLocalViewHost(Tpetra::Access::ReadOnly);
-        const auto fe = nextExternal->getLocalViewHost(Tpetra::Access::ReadOnly);
-        for (std::size_t i = 0; i < s.constrainedRows.size(); ++i) {
+        for (std::size_t i = 0; i < numConstrained; ++i) {
           const int row = s.constrainedRows[i];
           const double velocityAhead = (prescribedAhead[i] - dv(row, 0)) / dt;
           const double half = constrainedHalf[i]; // v_{n+1/2} there
-          nextReaction[i] = m(row, 0) * (velocityAhead - half) / dt + fi(row, 0) - fe(row, 0);
-          supportWork += (0.5 * r(row, 0) + 0.5 * nextReaction[i]) * (dt * half);
-          r(row, 0) = nextReaction[i];
+          const int slot = constrainedLoadSlot[i];
+          const double load = slot >= 0 ? loads.next[slot] : 0.0;
+          const double nextReaction = m(row, 0) * (velocityAhead - half) / dt + fi(row, 0) - load;
+          supportWork += (0.5 * reaction[i] + 0.5 * nextReaction) * (dt * half);
+          reaction[i] = nextReaction;
         }
       }
-      std::swap(external, nextExternal);
+      loads.advance();
 
       // Energy terms over [t_n, t_{n+1}]: trapezoidal power of loads and supports, damping at
       // mid-step, and the leapfrog's own kinetic energy, 1/2 v_{n-1/2}' M v_{n+1/2}: with it the

@@ -68,6 +68,11 @@ public:
   const std::vector<int>& constrainedRows() const { return constrainedRows_; }
   /// Adds the external nodal forces at time t [N, N m] into `forces` (3 per owned node).
   void addExternalForces(double t, double* forces) const;
+  /// The owned rows a load acts on, ascending: every other row's external force is 0.
+  const std::vector<int>& loadedRows() const { return loadedRows_; }
+  /// The external forces at time t of loadedRows(), in that order, summed as addExternalForces
+  /// sums them (so bit for bit its values).
+  void loadedRowForces(double t, std::vector<double>& forces) const;
   /// The prescribed values at time t of constrainedRows(), in that order (later conditions
   /// override earlier ones on shared dofs).
   void prescribedValues(double t, std::vector<double>& values) const;
@@ -76,11 +81,14 @@ public:
   void setPrescribedValues(double t, double* rows) const;
 
 private:
+  /// Each load's share f(t) / (its node count) at time t, in deck order.
+  std::vector<double> loadShares(double t) const;
   /// One owned row of a load: forces[row] += f(t) / (its node count) * factor, the load's
   /// total force component; loads in deck order.
   struct LoadTerm {
     int row, load;
     double factor;
+    int slot; ///< the row's place in loadedRows_
   };
   /// The condition of a constrained row (the last in deck order that sets it) and its amplitude.
   struct PrescribedTerm {
@@ -89,6 +97,7 @@ private:
   };
   const Conditions& conditions_;
   std::vector<LoadTerm> loadTerms_;
+  std::vector<int> loadedRows_;
   std::vector<int> constrainedRows_;
   std::vector<PrescribedTerm> prescribedTerms_; ///< per constrainedRows_ entry
 };

@@ -100,6 +100,12 @@ public:
   void scatterOwned(const std::vector<double>& global, Vector& owned) const;
   /// The whole of an owned vector, 3 values per global node, on every rank (collective).
   std::vector<double> gatherGlobal(const Vector& owned) const;
+  /// scatterOwned for a vector kept only at some owned `rows`: their entries, in that order.
+  std::vector<double> scatterOwnedRows(const std::vector<double>& global,
+                                       const std::vector<int>& rows) const;
+  /// gatherGlobal for a vector that is `values` at the owned `rows` and 0 elsewhere.
+  std::vector<double> gatherGlobalRows(const std::vector<int>& rows,
+                                       const std::vector<double>& values) const;
 
   /// A new matrix on the fixed Jacobian graph (owned rows, overlap columns); the graph is built
   /// on the first call (explicit runs never need it).

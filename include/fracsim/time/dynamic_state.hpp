@@ -45,6 +45,12 @@ private:
 public:
   /// External forces at time t into `force`.
   void externalForce(double t, Vector& force) const;
+  /// The owned rows loads act on, ascending: every other row's external force is 0.
+  const std::vector<int>& loadedRows() const { return ownedConditions_.loadedRows(); }
+  /// The external forces at time t of loadedRows(), in that order (externalForce's values).
+  void loadedRowForces(double t, std::vector<double>& forces) const {
+    ownedConditions_.loadedRowForces(t, forces);
+  }
   /// Prescribed values at time t into `values` (0 at free dofs).
   void prescribedValues(double t, Vector& values) const;
   /// The prescribed values at time t of the constrained rows, in constrainedRows order.
