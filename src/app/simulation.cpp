@@ -150,11 +150,10 @@ int runDeck(const std::string& deckPath, MPI_Comm comm, std::ostream& log,
       std::filesystem::copy_file(restartPath, output.path("checkpoint.h5"),
                                  std::filesystem::copy_options::overwrite_existing);
   }
-  const std::vector<char> intact(static_cast<std::size_t>(model.lattice.numLinks()), 0);
-  const std::vector<double> never(intact.size(), 0.0);
   if (!integrator) {
     writeInitialState(model, output, system.ownedNodes(), comm);
-    output.finish(intact, never);
+    const std::vector<char> intact(static_cast<std::size_t>(model.lattice.numLinks()), 0);
+    output.finish(intact, std::vector<double>(intact.size(), 0.0));
     directory.commit();
     if (root)
       log << "fracsim: wrote the lattice and the state at t = 0 to " << directory.directory()

@@ -73,6 +73,10 @@ LinkSystem::LinkSystem(const Lattice& lattice, const Material& material,
       if (owner[n] != rank)
         ghosts.push_back(n);
   }
+  // Held for the whole run: no growth slack (up to half of each list).
+  ownedNodes_.shrink_to_fit();
+  localLinks_.shrink_to_fit();
+  ownedLinks_.shrink_to_fit();
   std::sort(ghosts.begin(), ghosts.end());
   ghosts.erase(std::unique(ghosts.begin(), ghosts.end()), ghosts.end());
   localNodes_ = ownedNodes_;
@@ -81,15 +85,13 @@ LinkSystem::LinkSystem(const Lattice& lattice, const Material& material,
     localIndex[localNodes_[i]] = static_cast<int>(i);
 
   ownedMap_ = dofMap(ownedNodes_, comm);
-  overlapMap_ = dofMap(localNodes_, comm);
-  importer_ = Teuchos::rcp(new Import(ownedMap_, overlapMap_));
-  overlapDisplacement_ = Teuchos::rcp(new Vector(overlapMap_));
+  buildOverlap();
   halfAngles_ = Kokkos::View<HalfAngle*, DeviceType>("node half angles", localNodes_.size());
 
   // Link data for the kernels: one record per link, read whole.
   const int numLocalLinks = static_cast<int>(localLinks_.size());
   linkNodes_ = Kokkos::View<LinkEnds*, DeviceType>("link nodes", numLocalLinks);
-  linkSection_ = Kokkos::View<LinkSection*, DeviceType>("link sections", numLocalLinks);
+  Kokkos::View<LinkGeometry*, DeviceType> geometry("link geometry", numLocalLinks);
   linkState_ = Kokkos::View<unsigned char*, DeviceType>("link state", numLocalLinks);
   linkThreshold_ = Kokkos::View<LinkThresholds*, DeviceType>("link thresholds", numLocalLinks);
   // No failure until thresholds are set (1e100: its square and cube stay finite).
@@ -97,25 +99,23 @@ LinkSystem::LinkSystem(const Lattice& lattice, const Material& material,
   failureList_ = Kokkos::View<Failure*, DeviceType>("failing links", 64);
   failureCount_ = Kokkos::View<int, DeviceType>("failing link count");
   auto nodesHost = Kokkos::create_mirror_view(linkNodes_);
-  auto sectionHost = Kokkos::create_mirror_view(linkSection_);
+  auto geometryHost = Kokkos::create_mirror_view(geometry);
   auto stateHost = Kokkos::create_mirror_view(linkState_);
   const double E = material.youngsModulus, G = material.shearModulus;
   for (int i = 0; i < numLocalLinks; ++i) {
     const int k = localLinks_[i];
     nodesHost(i) = {localIndex[lattice.linkNode1[k]], localIndex[lattice.linkNode2[k]]};
     const double angle = lattice.linkOrientation(k);
-    sectionHost(i) = {lattice.linkLength(k),
-                      std::cos(angle),
-                      std::sin(angle),
-                      E * lattice.linkArea(k),
-                      G * material.shearCorrection * lattice.linkArea(k),
-                      E * lattice.linkSecondMoment(k)};
+    geometryHost(i) = {lattice.linkLength(k), std::cos(angle), std::sin(angle),
+                       lattice.facetLength[k]};
     stateHost(i) = kIntact | (owner[lattice.linkNode1[k]] == rank ? kCountsEnergy : 0);
   }
   Kokkos::deep_copy(linkNodes_, nodesHost);
-  Kokkos::deep_copy(linkSection_, sectionHost);
+  Kokkos::deep_copy(geometry, geometryHost);
+  // (G kappa) A, as the section has always been computed.
+  linkSection_ = {geometry, E, G * material.shearCorrection, lattice.thickness};
   Kokkos::deep_copy(linkState_, stateHost);
-  dofConstrained_ = Kokkos::View<int*, DeviceType>("dof constrained", 3 * localNodes_.size());
+  dofConstrained_ = Kokkos::View<char*, DeviceType>("dof constrained", 3 * localNodes_.size());
   ownedConstrainedDofs_ = Kokkos::View<int*, DeviceType>("owned constrained dofs", 0);
 
   double stiffness = 0.0;
@@ -233,12 +233,9 @@ bool LinkSystem::addContactCouplings() {
         localNodes_.push_back(node); // appended: the links' local indices stay valid
       }
   }
-  overlapMap_ = dofMap(localNodes_, comm_);
-  importer_ = Teuchos::rcp(new Import(ownedMap_, overlapMap_));
-  overlapDisplacement_ = Teuchos::rcp(new Vector(overlapMap_));
-  overlapPrevious_ = Teuchos::null; // made again on first use
+  buildOverlap();
   halfAngles_ = Kokkos::View<HalfAngle*, DeviceType>("node half angles", localNodes_.size());
-  dofConstrained_ = Kokkos::View<int*, DeviceType>("dof constrained", 3 * localNodes_.size());
+  dofConstrained_ = Kokkos::View<char*, DeviceType>("dof constrained", 3 * localNodes_.size());
   if (!constrainedFlags_.empty())
     setConstrainedDofs(constrainedFlags_, constrainedDiagonal_);
   graph_ = Teuchos::null; // built again, with the new couplings, when next needed
@@ -412,22 +409,39 @@ void LinkSystem::setThresholds(const std::vector<double>& criticalStrain,
   Kokkos::deep_copy(linkThreshold_, host);
 }
 
-void LinkSystem::gather(const Vector& d) const {
-  overlapDisplacement_->doImport(d, *importer_, Tpetra::INSERT);
-}
-
-void LinkSystem::gatherPrevious(const Vector& dOld) const {
-  if (overlapPrevious_ == Teuchos::null)
-    overlapPrevious_ = Teuchos::rcp(new Vector(overlapMap_));
-  overlapPrevious_->doImport(dOld, *importer_, Tpetra::INSERT);
+void LinkSystem::buildOverlap() {
+  long long ghosts = static_cast<long long>(localNodes_.size() - ownedNodes_.size());
+  MPI_Allreduce(MPI_IN_PLACE, &ghosts, 1, MPI_LONG_LONG, MPI_SUM, mpiComm());
+  if (ghosts == 0) {
+    overlapMap_ = ownedMap_;
+    importer_ = Teuchos::null;
+  } else {
+    overlapMap_ = dofMap(localNodes_, comm_);
+    importer_ = Teuchos::rcp(new Import(ownedMap_, overlapMap_));
+  }
+  overlapDisplacement_ = Teuchos::null; // made again on first use
+  overlapPrevious_ = Teuchos::null;
 }
 
 namespace {
 
-/// The owned-and-ghost dofs of a gathered vector as one contiguous array.
-KOKKOS_INLINE_FUNCTION auto dofValues(const Vector& overlap) {
-  return Kokkos::subview(overlap.getLocalViewDevice(Tpetra::Access::ReadOnly), Kokkos::ALL(), 0);
+/// The dofs of a vector as one contiguous array.
+auto dofValues(const Vector& v) {
+  return Kokkos::subview(v.getLocalViewDevice(Tpetra::Access::ReadOnly), Kokkos::ALL(), 0);
 }
+
+} // namespace
+
+LinkSystem::Gathered LinkSystem::gather(const Vector& d, Teuchos::RCP<Vector>& overlap) const {
+  if (importer_ == Teuchos::null)
+    return dofValues(d);
+  if (overlap == Teuchos::null)
+    overlap = Teuchos::rcp(new Vector(overlapMap_));
+  overlap->doImport(d, *importer_, Tpetra::INSERT);
+  return dofValues(*overlap);
+}
+
+namespace {
 
 /// The owned dofs of a force vector as one contiguous array, for the kernels to add to.
 auto dofValuesToAdd(Vector& force) {
@@ -461,9 +475,8 @@ KOKKOS_INLINE_FUNCTION void scatterForce(const LinkEnds& ends, int numOwned, con
 
 } // namespace
 
-Kokkos::View<const HalfAngle*, DeviceType> LinkSystem::nodeHalfAngles(const Vector& overlap) const {
+Kokkos::View<const HalfAngle*, DeviceType> LinkSystem::nodeHalfAngles(const Gathered& x) const {
   const auto halves = halfAngles_;
-  const auto x = dofValues(overlap);
   Kokkos::parallel_for(
       "node half angles", Kokkos::RangePolicy<ExecutionSpace>(0, halves.extent(0)),
       KOKKOS_LAMBDA(const int i) { halves(i) = halfAngle(x(3 * i + 2)); });
@@ -475,15 +488,14 @@ MPI_Comm LinkSystem::mpiComm() const {
 }
 
 double LinkSystem::explicitLinkForces(const Vector& d, Vector& force, int* failing) const {
-  gather(d);
+  const auto x = gather(d, overlapDisplacement_);
   force.putScalar(0.0);
   const auto nodes = linkNodes_;
   const auto sections = linkSection_;
   const auto states = linkState_;
   const auto thresholds = linkThreshold_;
   const int numOwned = numOwnedNodes_;
-  const auto halves = nodeHalfAngles(*overlapDisplacement_);
-  const auto x = dofValues(*overlapDisplacement_);
+  const auto halves = nodeHalfAngles(x);
   const auto f = dofValuesToAdd(force);
   // Links that reach P >= 1 take a slot of failureList_; when there are more of them than
   // slots, the pass runs again with room for all (rare: a step breaks few links).
@@ -613,7 +625,7 @@ double LinkSystem::internalForceAndTangent(const Vector& d, Vector& force,
   TimedScope timed(runTimes_, RunTimes::Forces);
   if (!tangentOffsetsValid_)
     computeTangentOffsets(tangent);
-  gather(d);
+  const auto x = gather(d, overlapDisplacement_);
   force.putScalar(0.0);
   tangent.resumeFill();
   tangent.setAllToScalar(0.0);
@@ -624,7 +636,6 @@ double LinkSystem::internalForceAndTangent(const Vector& d, Vector& force,
   const int numOwned = numOwnedNodes_;
   double energy = 0.0;
   {
-    const auto x = dofValues(*overlapDisplacement_);
     const auto f = dofValuesToAdd(force);
     const auto values = tangent.getLocalMatrixDevice().values;
     Kokkos::parallel_reduce(
@@ -662,8 +673,8 @@ void LinkSystem::stressAveragedForce(const Vector& dOld, const Vector& dNew, dou
   TimedScope timed(runTimes_, RunTimes::Forces);
   if (tangent && !tangentOffsetsValid_)
     computeTangentOffsets(*tangent);
-  gather(dNew);
-  gatherPrevious(dOld);
+  const auto x = gather(dNew, overlapDisplacement_);
+  const auto xOld = gather(dOld, overlapPrevious_);
   force.putScalar(0.0);
   if (tangent) {
     tangent->resumeFill();
@@ -676,8 +687,6 @@ void LinkSystem::stressAveragedForce(const Vector& dOld, const Vector& dNew, dou
   const int numOwned = numOwnedNodes_;
   const bool withTangent = tangent != nullptr;
   {
-    const auto x = dofValues(*overlapDisplacement_);
-    const auto xOld = dofValues(*overlapPrevious_);
     const auto f = dofValuesToAdd(force);
     decltype(tangent->getLocalMatrixDevice().values) values;
     if (withTangent)
@@ -795,15 +804,13 @@ void LinkSystem::addToTangent(CrsMatrix& tangent, const Vector& diagonal, double
 
 double LinkSystem::stressAveragedDissipation(const Vector& dOld, const Vector& dNew,
                                              double alpha1) const {
-  gather(dNew);
-  gatherPrevious(dOld);
+  const auto x = gather(dNew, overlapDisplacement_);
+  const auto xOld = gather(dOld, overlapPrevious_);
   const auto nodes = linkNodes_;
   const auto sections = linkSection_;
   const auto states = linkState_;
   double dissipation = 0.0;
   {
-    const auto x = dofValues(*overlapDisplacement_);
-    const auto xOld = dofValues(*overlapPrevious_);
     Kokkos::parallel_reduce(
         "stress-averaged dissipation", Kokkos::RangePolicy<ExecutionSpace>(0, nodes.extent(0)),
         KOKKOS_LAMBDA(const int k, double& sum) {

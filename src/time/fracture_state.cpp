@@ -8,8 +8,7 @@ namespace fracsim {
 FractureState::FractureState(const Model& model, LinkSystem& system)
     : system_(system), enabled_(model.fracture.enabled),
       maxBreaksPerSolve_(model.fracture.maxBreaksPerSolve),
-      broken_(static_cast<std::size_t>(model.lattice.numLinks()), 0),
-      breakTime_(broken_.size(), 0.0) {
+      broken_(static_cast<std::size_t>(model.lattice.numLinks()), 0) {
   if (!enabled_)
     return;
   std::vector<double> strain, rotation;
@@ -42,7 +41,7 @@ int FractureState::apply(const std::vector<LinkSystem::Failure>& failures, doubl
                             : static_cast<int>(failures.size());
   for (int i = 0; i < count; ++i) {
     broken_[failures[i].link] = 1;
-    breakTime_[failures[i].link] = t;
+    breaks_.push_back({failures[i].link, t});
     if (bookEnergy)
       energy_ += failures[i].energy;
   }
@@ -51,10 +50,20 @@ int FractureState::apply(const std::vector<LinkSystem::Failure>& failures, doubl
   return count;
 }
 
+std::vector<double> FractureState::breakTime() const {
+  std::vector<double> time(broken_.size(), 0.0);
+  for (const Break& b : breaks_)
+    time[static_cast<std::size_t>(b.link)] = b.time;
+  return time;
+}
+
 void FractureState::restore(const std::vector<char>& broken, const std::vector<double>& breakTime,
                             double energy) {
   broken_ = broken;
-  breakTime_ = breakTime;
+  breaks_.clear();
+  for (std::size_t k = 0; k < broken.size(); ++k)
+    if (broken[k])
+      breaks_.push_back({static_cast<int>(k), breakTime[k]});
   energy_ = energy;
   system_.setBrokenLinks(broken_);
 }

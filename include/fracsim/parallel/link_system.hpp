@@ -44,6 +44,35 @@ struct LinkThresholds {
   double rotation = 0.0; ///< psi_cr [rad]
 };
 
+/// What a link keeps for the kernels: its reference geometry and facet. Its stiffnesses follow
+/// from the facet and the one material (LinkSections), so they are not stored: 16 bytes per
+/// link of every run.
+struct LinkGeometry {
+  double length = 0.0; ///< reference length l [m]
+  double axisX = 1.0;  ///< e_x of the unit reference axis
+  double axisY = 0.0;  ///< e_y
+  double facet = 0.0;  ///< shared facet length h [m]
+};
+
+/// The sections of the local links as the physics takes them, made from their stored geometry
+/// when a kernel asks, by the same expressions as the lattice's (so bit for bit its values).
+struct LinkSections {
+  Kokkos::View<const LinkGeometry*, DeviceType> geometry;
+  double youngsModulus = 0.0; ///< E [Pa]
+  double shearModulus = 0.0;  ///< G kappa [Pa]
+  double thickness = 0.0;     ///< t [m]
+
+  /// The section of local link k.
+  KOKKOS_INLINE_FUNCTION LinkSection operator()(int k) const {
+    const LinkGeometry g = geometry(k);
+    const double area = g.facet * thickness;
+    const double secondMoment = thickness * g.facet * g.facet * g.facet / 12.0;
+    return {g.length,           g.axisX,
+            g.axisY,            youngsModulus * area,
+            shearModulus * area, youngsModulus * secondMoment};
+  }
+};
+
 /// Distributed links of one lattice and the kernels over them, and the contact between cells
 /// they do not link (parallel/contact_system.hpp), which every force below includes once
 /// enableContact() has been called.
@@ -178,11 +207,14 @@ public:
   double typicalStiffness() const { return typicalStiffness_; }
 
 private:
-  /// Imports the ghost displacements of `d` into the overlap vector.
-  void gather(const Vector& d) const;
-  /// The same for the previous state of the stress-averaged forces (its vector is made on first
-  /// use: explicit runs never need it).
-  void gatherPrevious(const Vector& dOld) const;
+  /// The owned and ghost dofs of `d` as one array for the kernels: d's own values when no
+  /// rank has ghosts (one rank: no copy and no overlap vector), else d with its ghosts imported
+  /// into `overlap` (made on first use). Valid while d and `overlap` are unchanged.
+  using Gathered = Kokkos::View<const double*, Kokkos::LayoutLeft, DeviceType>;
+  Gathered gather(const Vector& d, Teuchos::RCP<Vector>& overlap) const;
+  /// Sets the overlap map and the importer from localNodes_ (collective): none when no rank
+  /// has ghosts.
+  void buildOverlap();
 
   /// (Re)builds the Jacobian graph from the local links and the contact couplings.
   void buildGraph() const;
@@ -209,19 +241,19 @@ private:
   Teuchos::RCP<const Comm> comm_;
   Teuchos::RCP<const Map> ownedMap_, overlapMap_;
   Teuchos::RCP<const Import> importer_;
-  mutable Teuchos::RCP<const CrsGraph> graph_; ///< built on first use (buildGraph)
-  Teuchos::RCP<Vector> overlapDisplacement_;
-  mutable Teuchos::RCP<Vector> overlapPrevious_; ///< see gatherPrevious()
-  mutable Teuchos::RCP<Vector> scratchForce_;    ///< findFailures' unused forces, made on first use
+  mutable Teuchos::RCP<const CrsGraph> graph_;       ///< built on first use (buildGraph)
+  mutable Teuchos::RCP<Vector> overlapDisplacement_; ///< see gather()
+  mutable Teuchos::RCP<Vector> overlapPrevious_;     ///< the stress-averaged forces' d_n
+  mutable Teuchos::RCP<Vector> scratchForce_; ///< findFailures' unused forces, made on first use
   std::vector<int> ownedNodes_, localNodes_, localLinks_, ownedLinks_;
   int numOwnedNodes_ = 0;
   double typicalStiffness_ = 0.0;
 
   Kokkos::View<LinkEnds*, DeviceType> linkNodes_;           ///< local node indices per link
-  Kokkos::View<LinkSection*, DeviceType> linkSection_;      ///< reference geometry, stiffness
+  LinkSections linkSection_; ///< reference geometry and stiffness per local link
   Kokkos::View<unsigned char*, DeviceType> linkState_;      ///< kIntact | kCountsEnergy bits
   Kokkos::View<LinkThresholds*, DeviceType> linkThreshold_; ///< eps_cr, psi_cr per link
-  Kokkos::View<int*, DeviceType> dofConstrained_;           ///< per overlap dof
+  Kokkos::View<char*, DeviceType> dofConstrained_;          ///< 1 per constrained overlap dof
   Kokkos::View<int*, DeviceType> ownedConstrainedDofs_; ///< local rows of constrained owned dofs
   double constrainedDiagonal_ = 1.0;
   /// Per local link, the value offsets of its 6 x 6 block (row-major); built on the first
@@ -238,8 +270,8 @@ private:
   mutable Kokkos::View<int, DeviceType> failureCount_;
   /// cos(psi/2) - 1 and sin(psi/2) per local node, refreshed by every force evaluation.
   Kokkos::View<HalfAngle*, DeviceType> halfAngles_;
-  /// Fills halfAngles_ from a gathered (owned and ghost) displacement vector and returns it.
-  Kokkos::View<const HalfAngle*, DeviceType> nodeHalfAngles(const Vector& overlap) const;
+  /// Fills halfAngles_ from gathered (owned and ghost) displacements and returns it.
+  Kokkos::View<const HalfAngle*, DeviceType> nodeHalfAngles(const Gathered& x) const;
   /// The explicit force pass of internalForce() and internalForceCheckingFracture() over the
   /// links (no contact); returns this rank's share of the stored energy and, when `failing` is
   /// not null, checks fracture: fills failureList_ and sets *failing to this rank's count.

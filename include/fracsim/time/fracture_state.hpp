@@ -34,8 +34,9 @@ public:
 
   /// One flag per global link.
   const std::vector<char>& broken() const { return broken_; }
-  /// Break time per global link (meaningless for intact links) [s].
-  const std::vector<double>& breakTime() const { return breakTime_; }
+  /// Break time per global link (0 for intact links) [s], made on demand for the outputs and
+  /// the checkpoint: a run keeps one per broken link only.
+  std::vector<double> breakTime() const;
   /// Energy stored in the links when they broke [J].
   double energy() const { return energy_; }
   /// Takes back a checkpointed state: broken flags, break times and fracture energy.
@@ -51,8 +52,13 @@ private:
   LinkSystem& system_;
   bool enabled_ = false;
   int maxBreaksPerSolve_ = 1;
+  /// When a link broke.
+  struct Break {
+    int link;
+    double time;
+  };
   std::vector<char> broken_;
-  std::vector<double> breakTime_;
+  std::vector<Break> breaks_; ///< in the order the links broke
   double energy_ = 0.0;
 };
 
