@@ -146,7 +146,7 @@ struct FieldWriter::Impl {
   bool polygons = false;
   Block nodes, links, vertices, topology;
   const Lattice* lattice = nullptr;
-  std::vector<int> ownedNodes;
+  const std::vector<int>* ownedNodes = nullptr; ///< the caller's, which outlive the writer
   /// Per owned cell, the row of its first vertex among this rank's vertices, and the end.
   std::vector<long long> firstVertex;
   std::vector<double> times;
@@ -166,7 +166,7 @@ struct FieldWriter::Impl {
     for (long long v = first; v < first + count; ++v) {
       while (v >= firstVertex[local + 1])
         ++local;
-      const int c = ownedNodes[local];
+      const int c = (*ownedNodes)[local];
       const Point2& centre = lattice->nucleus[c];
       visit(v, local, centre,
             polygons ? lattice->polygonVertex[lattice->polygonOffset[c] + (v - firstVertex[local])]
@@ -185,7 +185,7 @@ FieldWriter::FieldWriter(MPI_Comm comm, const std::string& h5Path, const std::st
   s.h5Name = std::filesystem::path(h5Path).filename().string();
   s.xdmfPath = xdmfPath;
   s.polygons = lattice.hasPolygons();
-  s.ownedNodes = ownedNodes;
+  s.ownedNodes = &ownedNodes;
 
   int size = 1;
   MPI_Comm_size(comm, &size);
@@ -321,7 +321,7 @@ FieldWriter::~FieldWriter() {
 
 void FieldWriter::write(const FieldStep& step) {
   Impl& s = *impl_;
-  const std::size_t n = s.ownedNodes.size();
+  const std::size_t n = s.ownedNodes->size();
   if (step.displacement == nullptr || step.damage.size() != n ||
       step.linkBroken.size() != static_cast<std::size_t>(s.links.rows))
     throw std::invalid_argument("FieldWriter::write: field sizes do not match the owned rows");

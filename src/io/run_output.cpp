@@ -30,7 +30,9 @@ struct RunOutput::Impl {
   RunTimes* times = nullptr;
   MPI_Comm comm;
   int rank = 0;
-  std::vector<int> ownedNodes, ownedLinks, ownedPosition;
+  const std::vector<int>& ownedNodes; ///< the caller's, which outlive the output
+  const std::vector<int>& ownedLinks;
+  std::vector<int> ownedPosition;
   std::vector<int> degree; ///< links per node, for the damage field
   FieldWriter fields;
   EnergyHistory energy;

@@ -30,7 +30,8 @@ class FieldWriter {
 public:
   /// Creates `h5Path` with the lattice and prepares `xdmfPath`. `ownedNodes` and `ownedLinks`
   /// are the global ids this rank writes; together the ranks own each exactly once. The steps
-  /// read the cell polygons from `lattice`, which must outlive the writer.
+  /// read the cell polygons from `lattice` and the ids from `ownedNodes`, which must outlive
+  /// the writer.
   FieldWriter(MPI_Comm comm, const std::string& h5Path, const std::string& xdmfPath,
               const Lattice& lattice, const std::vector<int>& ownedNodes,
               const std::vector<int>& ownedLinks);

@@ -33,6 +33,8 @@ struct StepState {
 /// The output files of one run in its staging directory.
 class RunOutput {
 public:
+  /// Outputs of the nodes and links this rank owns; `ownedNodes` and `ownedLinks` must outlive
+  /// it (the link system's lists: no copies of per-link arrays).
   RunOutput(const Model& model, const OutputDirectory& directory,
             const std::vector<int>& ownedNodes, const std::vector<int>& ownedLinks, MPI_Comm comm);
   ~RunOutput();
