@@ -105,7 +105,6 @@ template <bool WithMean> struct LeapfrogUpdate : LeapfrogSums {
   Kokkos::View<const int*, DeviceType> loadSlot;                  ///< RowLoads::slot
   Kokkos::View<const double*, DeviceType> external, nextExternal; ///< at the loaded rows
   View velocity;                                                  ///< v_{n+1/2} in, v_{n+3/2} out
-  View acceleration;                                              ///< a out
   View mean; ///< the mean velocity out, with WithMean
   double dt;
   bool damped, loaded;
@@ -121,7 +120,6 @@ template <bool WithMean> struct LeapfrogUpdate : LeapfrogSums {
     const double c = damped ? damping(row, 0) : 0.0;
     const double a = inverseMass(row, 0) * ((nextLoad - internal(row, 0)) - c);
     const double v = p + dt * a;
-    acceleration(row, 0) = a;
     velocity(row, 0) = v;
     if constexpr (WithMean)
       mean(row, 0) = 0.5 * p + 0.5 * v;
@@ -185,12 +183,13 @@ public:
     IntegratorContext& c = s.context;
     const auto& map = c.system.ownedMap();
     // Every vector of the loop is allocated here, once, and no more than the step needs: the
-    // half-step velocity is updated in place (v_{n+1/2} between steps), the acceleration goes to
-    // s.a, the damping force exists only with damping, external forces and reactions only at
-    // the rows that have them, and a copy of v_{n+1/2} is made only in steps that break links
-    // (they update the velocity twice).
+    // half-step velocity is updated in place (v_{n+1/2} between steps) in s.a (the leapfrog
+    // never needs the acceleration once it has v_{1/2}), the damping force exists only with
+    // damping, external forces and reactions only at the rows that have them, and a copy of
+    // v_{n+1/2} is made only in steps that break links (they update the velocity twice).
     const bool damped = s.damped();
-    Vector internal(map), halfVelocity(map);
+    Vector internal(map);
+    Vector& halfVelocity = s.a;
     std::unique_ptr<Vector> damping = damped ? std::make_unique<Vector>(map) : nullptr;
     std::unique_ptr<Vector> halfBeforeBreaks;
     RowLoads loads(s, static_cast<int>(map->getNodeNumElements()));
@@ -217,7 +216,14 @@ public:
       s.a.update(-1.0, *damping, 1.0);
     }
     s.a.elementWiseMultiply(1.0, s.inverseMass, s.a, 0.0);
-    halfVelocity.update(1.0, s.v, 0.5 * dt, s.a, 0.0);
+    { // v_{1/2} = v_0 + dt/2 a_0, over a_0
+      const auto half = halfVelocity.getLocalViewDevice(Tpetra::Access::ReadWrite);
+      const auto v0 = s.v.getLocalViewDevice(Tpetra::Access::ReadOnly);
+      const double halfStep = 0.5 * dt;
+      Kokkos::parallel_for(
+          "leapfrog start", Kokkos::RangePolicy<ExecutionSpace>(0, half.extent(0)),
+          KOKKOS_LAMBDA(const int row) { half(row, 0) = v0(row, 0) + halfStep * half(row, 0); });
+    }
     // A restart takes the state after its step instead (the histories up to it are copied).
     int first = 0;
     if (c.restart) {
@@ -255,7 +261,6 @@ public:
       update.mass = s.mass.getLocalViewDevice(Tpetra::Access::ReadOnly);
       update.inverseMass = s.inverseMass.getLocalViewDevice(Tpetra::Access::ReadOnly);
       update.velocity = halfVelocity.getLocalViewDevice(Tpetra::Access::ReadWrite);
-      update.acceleration = s.a.getLocalViewDevice(Tpetra::Access::OverwriteAll);
       update.dt = dt;
       update.damped = damped;
       Sums local{};

@@ -23,7 +23,9 @@ public:
   explicit DynamicState(IntegratorContext& context);
 
   IntegratorContext& context;
-  Vector d, v, a;                           ///< u, v, psi per owned node and their rates
+  /// u, v, psi per owned node and their rates; central differences, which need no acceleration
+  /// after their first half step, keep v_{n+1/2} in `a` instead (one vector fewer).
+  Vector d, v, a;
   Vector mass;                              ///< lumped mass per owned dof (m, m, J)
   Vector inverseMass;                       ///< its reciprocal
   std::vector<char> constrained;            ///< per global dof
