@@ -105,6 +105,7 @@ std::vector<Point2> triangularLatticeNodes(const Box& domain, double spacing) {
     throw std::invalid_argument("the spacing exceeds the domain's height");
   const double y0 = domain.ymin + 0.5 * (height - static_cast<double>(ny - 1) * rowPitch);
   std::vector<Point2> nodes;
+  nodes.reserve(static_cast<std::size_t>(ny * nx));
   for (long j = 0; j < ny; ++j) {
     const bool odd = (j % 2) == 1;
     for (long i = 0; i < (odd ? nx - 1 : nx); ++i)

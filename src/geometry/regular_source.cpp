@@ -6,6 +6,8 @@
 #include "fracsim/io/parameters.hpp"
 #include "fracsim/registry.hpp"
 
+#include <utility>
+
 namespace fracsim {
 
 namespace {
@@ -45,7 +47,7 @@ public:
                        std::to_string(box.ymax - box.ymin) + ", spacing " +
                        std::to_string(spacing) + ")");
     }
-    return clippedVoronoi(nodes, box);
+    return clippedVoronoi(std::move(nodes), box);
   }
 };
 

@@ -6,6 +6,8 @@
 #include "fracsim/io/parameters.hpp"
 #include "fracsim/registry.hpp"
 
+#include <utility>
+
 namespace fracsim {
 
 namespace {
@@ -50,7 +52,7 @@ public:
       throw InputError(path + "/Minimum Distance Factor: " + e.what());
     }
     nuclei = lloydRelaxation(std::move(nuclei), box, parameters.get<int>("Lloyd Iterations"));
-    return clippedVoronoi(nuclei, box);
+    return clippedVoronoi(std::move(nuclei), box);
   }
 };
 

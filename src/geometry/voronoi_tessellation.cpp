@@ -78,46 +78,84 @@ void dropTinyEdges(LabelledPolygon& poly, double tolerance) {
 
 } // namespace
 
-Lattice clippedVoronoi(const std::vector<Point2>& nuclei, const Box& domain) {
+namespace {
+
+/// Per node, its Delaunay neighbours in ascending id order, as compressed rows: node i's are
+/// node[start[i] .. start[i+1]). The triangulation is gone when this returns: it is the largest
+/// thing lattice generation holds.
+struct Neighbours {
+  std::vector<int> start, node;
+};
+
+Neighbours delaunayNeighbours(const std::vector<Point2>& nuclei) {
+  const int n = static_cast<int>(nuclei.size());
+  Delaunay delaunay;
+  {
+    std::vector<std::pair<Kernel::Point_2, int>> points;
+    points.reserve(static_cast<std::size_t>(n));
+    for (int i = 0; i < n; ++i)
+      points.emplace_back(Kernel::Point_2(nuclei[i].x, nuclei[i].y), i);
+    delaunay.insert(points.begin(), points.end());
+  }
+  if (static_cast<int>(delaunay.number_of_vertices()) != n)
+    throw std::invalid_argument("two nuclei coincide");
+  Neighbours neighbours;
+  neighbours.start.assign(static_cast<std::size_t>(n) + 1, 0);
+  auto ends = [](const auto& edge) {
+    return std::pair<int, int>{edge.first->vertex(Delaunay::cw(edge.second))->info(),
+                               edge.first->vertex(Delaunay::ccw(edge.second))->info()};
+  };
+  for (auto edge = delaunay.finite_edges_begin(); edge != delaunay.finite_edges_end(); ++edge) {
+    const auto [a, b] = ends(*edge);
+    ++neighbours.start[a + 1];
+    ++neighbours.start[b + 1];
+  }
+  for (int i = 0; i < n; ++i)
+    neighbours.start[i + 1] += neighbours.start[i];
+  neighbours.node.resize(static_cast<std::size_t>(neighbours.start[n]));
+  std::vector<int> next(neighbours.start.begin(), neighbours.start.end() - 1);
+  for (auto edge = delaunay.finite_edges_begin(); edge != delaunay.finite_edges_end(); ++edge) {
+    const auto [a, b] = ends(*edge);
+    neighbours.node[next[a]++] = b;
+    neighbours.node[next[b]++] = a;
+  }
+  // CGAL's insertion order is randomised; clipping in id order makes the cells bitwise
+  // reproducible from the nuclei alone.
+  for (int i = 0; i < n; ++i)
+    std::sort(neighbours.node.begin() + neighbours.start[i],
+              neighbours.node.begin() + neighbours.start[i + 1]);
+  return neighbours;
+}
+
+} // namespace
+
+Lattice clippedVoronoi(std::vector<Point2> nuclei, const Box& domain) {
   const int n = static_cast<int>(nuclei.size());
   if (n == 0)
     throw std::invalid_argument("no nuclei to tessellate");
   for (int i = 0; i < n; ++i)
     if (!domain.contains(nuclei[i]))
       throw std::invalid_argument("nucleus " + std::to_string(i) + " lies outside the domain");
-
-  std::vector<std::pair<Kernel::Point_2, int>> points;
-  points.reserve(static_cast<std::size_t>(n));
-  for (int i = 0; i < n; ++i)
-    points.emplace_back(Kernel::Point_2(nuclei[i].x, nuclei[i].y), i);
-  Delaunay delaunay;
-  delaunay.insert(points.begin(), points.end());
-  if (static_cast<int>(delaunay.number_of_vertices()) != n)
-    throw std::invalid_argument("two nuclei coincide");
-
-  std::vector<std::vector<int>> neighbours(static_cast<std::size_t>(n));
-  for (auto edge = delaunay.finite_edges_begin(); edge != delaunay.finite_edges_end(); ++edge) {
-    const int a = edge->first->vertex(Delaunay::cw(edge->second))->info();
-    const int b = edge->first->vertex(Delaunay::ccw(edge->second))->info();
-    neighbours[a].push_back(b);
-    neighbours[b].push_back(a);
-  }
-  // CGAL's insertion order is randomised; clipping in id order makes the cells bitwise
-  // reproducible from the nuclei alone.
-  for (auto& list : neighbours)
-    std::sort(list.begin(), list.end());
+  const Neighbours neighbours = delaunayNeighbours(nuclei);
 
   // Tolerances relative to the domain size: far below any physical facet, far above round-off.
   const double scale = std::max(domain.xmax - domain.xmin, domain.ymax - domain.ymin);
   const double lengthTolerance = 1e-10 * scale;
 
   Lattice lattice;
-  lattice.nucleus = nuclei;
   lattice.cellArea.resize(n);
   lattice.polarMoment.resize(n);
+  lattice.polygonOffset.reserve(static_cast<std::size_t>(n) + 1);
   lattice.polygonOffset.assign(1, 0);
-  // facet[i] holds (neighbour, length of the edges of cell i cut by that neighbour).
-  std::vector<std::vector<std::pair<int, double>>> facet(static_cast<std::size_t>(n));
+  // A Voronoi cell has 6 edges on average (Euler), so the arrays that grow by cell edge rarely
+  // outgrow this guess and never double at the end.
+  const std::size_t edges = 6 * static_cast<std::size_t>(n) + 64;
+  lattice.polygonVertex.reserve(edges);
+  // Cell i's facets (neighbour, length of the edges of cell i cut by that neighbour) are
+  // facet[facetStart[i] .. facetStart[i+1]).
+  std::vector<std::pair<int, double>> facet;
+  facet.reserve(edges);
+  std::vector<int> facetStart(static_cast<std::size_t>(n) + 1, 0);
   for (int i = 0; i < n; ++i) {
     LabelledPolygon cell;
     cell.vertex = {{domain.xmin, domain.ymin},
@@ -125,7 +163,8 @@ Lattice clippedVoronoi(const std::vector<Point2>& nuclei, const Box& domain) {
                    {domain.xmax, domain.ymax},
                    {domain.xmin, domain.ymax}};
     cell.label.assign(4, kDomainEdge);
-    for (int j : neighbours[i]) {
+    for (int e = neighbours.start[i]; e < neighbours.start[i + 1]; ++e) {
+      const int j = neighbours.node[e];
       const Point2 mid{0.5 * (nuclei[i].x + nuclei[j].x), 0.5 * (nuclei[i].y + nuclei[j].y)};
       const Point2 normal{nuclei[j].x - nuclei[i].x, nuclei[j].y - nuclei[i].y};
       const double planeTolerance = lengthTolerance * std::hypot(normal.x, normal.y);
@@ -139,14 +178,14 @@ Lattice clippedVoronoi(const std::vector<Point2>& nuclei, const Box& domain) {
       const Point2& a = cell.vertex[k];
       const Point2& b = cell.vertex[(k + 1) % count];
       const double length = std::hypot(b.x - a.x, b.y - a.y);
-      auto& list = facet[i];
-      auto it = std::find_if(list.begin(), list.end(),
+      auto it = std::find_if(facet.begin() + facetStart[i], facet.end(),
                              [&](const auto& entry) { return entry.first == cell.label[k]; });
-      if (it == list.end())
-        list.emplace_back(cell.label[k], length);
+      if (it == facet.end())
+        facet.emplace_back(cell.label[k], length);
       else
         it->second += length;
     }
+    facetStart[i + 1] = static_cast<int>(facet.size());
     lattice.cellArea[i] = polygonArea(cell.vertex.data(), count);
     lattice.polarMoment[i] = polygonPolarMoment(cell.vertex.data(), count, nuclei[i]);
     lattice.polygonVertex.insert(lattice.polygonVertex.end(), cell.vertex.begin(),
@@ -156,24 +195,29 @@ Lattice clippedVoronoi(const std::vector<Point2>& nuclei, const Box& domain) {
 
   // A link where both cells see the facet; its length is the mean of the two (they agree to
   // round-off, which the tests check).
-  for (auto& list : facet)
-    std::sort(list.begin(), list.end());
+  for (int i = 0; i < n; ++i)
+    std::sort(facet.begin() + facetStart[i], facet.begin() + facetStart[i + 1]);
+  const std::size_t links = facet.size() / 2 + 64; // each facet seen from both sides
+  lattice.linkNode1.reserve(links);
+  lattice.linkNode2.reserve(links);
+  lattice.facetLength.reserve(links);
   for (int i = 0; i < n; ++i) {
-    for (const auto& [j, length] : facet[i]) {
+    for (int e = facetStart[i]; e < facetStart[i + 1]; ++e) {
+      const auto [j, length] = facet[e];
       if (j < i)
         continue;
-      const auto& other = facet[j];
-      auto it = std::lower_bound(other.begin(), other.end(), std::make_pair(i, -1.0));
-      if (it == other.end() || it->first != i)
+      const auto begin = facet.begin() + facetStart[j], end = facet.begin() + facetStart[j + 1];
+      auto it = std::lower_bound(begin, end, std::make_pair(i, -1.0));
+      if (it == end || it->first != i)
         continue;
       lattice.linkNode1.push_back(i);
       lattice.linkNode2.push_back(j);
       lattice.facetLength.push_back(0.5 * (length + it->second));
     }
   }
+  lattice.nucleus = std::move(nuclei);
   // The lattice lives as long as the run: no room left over from growing its arrays.
   lattice.polygonVertex.shrink_to_fit();
-  lattice.polygonOffset.shrink_to_fit();
   lattice.linkNode1.shrink_to_fit();
   lattice.linkNode2.shrink_to_fit();
   lattice.facetLength.shrink_to_fit();

@@ -13,7 +13,7 @@ namespace fracsim {
 /// share a facet longer than a round-off tolerance. Fills nucleus, polygons, cellArea, polarMoment,
 /// linkNode1/2 (node1 < node2) and facetLength; completeLattice() fills the rest.
 /// Throws std::invalid_argument when the nuclei are empty, outside the domain or coincident.
-Lattice clippedVoronoi(const std::vector<Point2>& nuclei, const Box& domain);
+Lattice clippedVoronoi(std::vector<Point2> nuclei, const Box& domain);
 
 /// Random sequential addition of round(area / cellSize^2) nuclei in `domain`, no two closer than
 /// minDistance, reproducible from `seed` on every platform (mt19937_64 and a fixed conversion).
