@@ -296,62 +296,85 @@ const CrsGraph* LinkSystem::jacobianGraph() const {
 }
 
 double LinkSystem::initialStiffnessGershgorinBound() const {
-  // Per local node: the sum of its links' diagonal 3x3 blocks, and per dof the sum of
+  // Per owned node: the sum of its links' diagonal 3x3 blocks, and per dof the sum of
   // |K_rc| / sqrt(m_r m_c) over the free dofs of the nodes linked to it (one link per pair, so
-  // each off-diagonal entry of K0 is one link's).
-  const std::size_t numLocal = localNodes_.size();
-  Kokkos::View<double* [9], DeviceType> diagonalBlocks("diagonal blocks", numLocal);
-  Kokkos::View<double*, DeviceType> coupling("coupling row sums", 3 * numLocal);
-  Kokkos::View<double*, DeviceType> mass("lumped mass", 3 * numLocal);
+  // each off-diagonal entry of K0 is one link's). Each node sums its own links, in link order
+  // (the order an accumulation over the links adds them in), from a list of its links: no
+  // accumulator per node, which made this the peak of an explicit run (120 bytes per node).
+  const int numOwned = numOwnedNodes_;
+  const auto nodesHost = Kokkos::create_mirror_view_and_copy(Kokkos::HostSpace(), linkNodes_);
+  const int numLocalLinks = static_cast<int>(nodesHost.extent(0));
+  // incidence[incidenceStart[i] .. incidenceStart[i+1]) = 2 k + a for each link k whose end a
+  // is owned node i.
+  Kokkos::View<int*, DeviceType> incidenceStart("link incidence start", numOwned + 1);
+  auto startHost = Kokkos::create_mirror_view(incidenceStart);
+  Kokkos::deep_copy(startHost, 0);
+  for (int k = 0; k < numLocalLinks; ++k)
+    for (int a = 0; a < 2; ++a)
+      if (nodesHost(k)[a] < numOwned)
+        ++startHost(nodesHost(k)[a] + 1);
+  for (int i = 0; i < numOwned; ++i)
+    startHost(i + 1) += startHost(i);
+  Kokkos::View<int*, DeviceType> incidence("link incidence", startHost(numOwned));
   {
-    auto massHost = Kokkos::create_mirror_view(mass);
+    auto incidenceHost = Kokkos::create_mirror_view(incidence);
+    std::vector<int> next(startHost.data(), startHost.data() + numOwned);
+    for (int k = 0; k < numLocalLinks; ++k)
+      for (int a = 0; a < 2; ++a)
+        if (nodesHost(k)[a] < numOwned)
+          incidenceHost(next[nodesHost(k)[a]]++) = 2 * k + a;
+    Kokkos::deep_copy(incidence, incidenceHost);
+  }
+  Kokkos::deep_copy(incidenceStart, startHost);
+  // The lumped mass (m, J) per local node.
+  const std::size_t numLocal = localNodes_.size();
+  Kokkos::View<double* [2], DeviceType> cellMass("lumped mass", numLocal);
+  {
+    auto massHost = Kokkos::create_mirror_view(cellMass);
     for (std::size_t i = 0; i < numLocal; ++i) {
-      massHost(3 * i) = massHost(3 * i + 1) = lattice_.mass[localNodes_[i]];
-      massHost(3 * i + 2) = lattice_.rotaryInertia[localNodes_[i]];
+      massHost(i, 0) = lattice_.mass[localNodes_[i]];
+      massHost(i, 1) = lattice_.rotaryInertia[localNodes_[i]];
     }
-    Kokkos::deep_copy(mass, massHost);
+    Kokkos::deep_copy(cellMass, massHost);
   }
   const auto nodes = linkNodes_;
   const auto sections = linkSection_;
   const auto constrained = dofConstrained_;
-  const int numOwned = numOwnedNodes_;
-  Kokkos::parallel_for(
-      "initial stiffness row sums", Kokkos::RangePolicy<ExecutionSpace>(0, nodes.extent(0)),
-      KOKKOS_LAMBDA(const int k) {
-        const double undeformed[6] = {0.0, 0.0, 0.0, 0.0, 0.0, 0.0};
-        double force[6], stiffness[36];
-        linkForceAndTangent(sections(k), undeformed, force, stiffness);
-        for (int a = 0; a < 2; ++a) {
-          const int node = nodes(k)[a], other = nodes(k)[1 - a];
-          if (node >= numOwned)
-            continue;
+  double bound = 0.0;
+  Kokkos::parallel_reduce(
+      "initial stiffness Gershgorin bound", Kokkos::RangePolicy<ExecutionSpace>(0, numOwned),
+      KOKKOS_LAMBDA(const int node, double& largest) {
+        auto mass = [&](int n, int dof) { return cellMass(n, dof == 2 ? 1 : 0); };
+        double block[9] = {0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0};
+        double coupling[3] = {0.0, 0.0, 0.0};
+        for (int e = incidenceStart(node); e < incidenceStart(node + 1); ++e) {
+          const int k = incidence(e) / 2, a = incidence(e) % 2;
+          const int other = nodes(k)[1 - a];
+          const double undeformed[6] = {0.0, 0.0, 0.0, 0.0, 0.0, 0.0};
+          double force[6], stiffness[36];
+          linkForceAndTangent(sections(k), undeformed, force, stiffness);
           for (int r = 0; r < 3; ++r) {
             for (int c = 0; c < 3; ++c)
-              Kokkos::atomic_add(&diagonalBlocks(node, 3 * r + c),
-                                 stiffness[6 * (3 * a + r) + 3 * a + c]);
+              block[3 * r + c] += stiffness[6 * (3 * a + r) + 3 * a + c];
             double sum = 0.0;
             for (int c = 0; c < 3; ++c)
               if (!constrained(3 * other + c))
                 sum += Kokkos::Experimental::fabs(stiffness[6 * (3 * a + r) + 3 * (1 - a) + c]) /
-                       Kokkos::Experimental::sqrt(mass(3 * node + r) * mass(3 * other + c));
-            Kokkos::atomic_add(&coupling(3 * node + r), sum);
+                       Kokkos::Experimental::sqrt(mass(node, r) * mass(other, c));
+            coupling[r] += sum;
           }
         }
-      });
-  double bound = 0.0;
-  Kokkos::parallel_reduce(
-      "initial stiffness Gershgorin bound", Kokkos::RangePolicy<ExecutionSpace>(0, 3 * numOwned),
-      KOKKOS_LAMBDA(const int row, double& largest) {
-        if (constrained(row))
-          return;
-        const int node = row / 3, r = row % 3;
-        double sum = coupling(row);
-        for (int c = 0; c < 3; ++c)
-          if (!constrained(3 * node + c))
-            sum += Kokkos::Experimental::fabs(diagonalBlocks(node, 3 * r + c)) /
-                   Kokkos::Experimental::sqrt(mass(row) * mass(3 * node + c));
-        if (sum > largest)
-          largest = sum;
+        for (int r = 0; r < 3; ++r) {
+          if (constrained(3 * node + r))
+            continue;
+          double sum = coupling[r];
+          for (int c = 0; c < 3; ++c)
+            if (!constrained(3 * node + c))
+              sum += Kokkos::Experimental::fabs(block[3 * r + c]) /
+                     Kokkos::Experimental::sqrt(mass(node, r) * mass(node, c));
+          if (sum > largest)
+            largest = sum;
+        }
       },
       Kokkos::Max<double>(bound));
   double global = 0.0;
