@@ -57,17 +57,25 @@ KOKKOS_INLINE_FUNCTION HalfAngle halfAngle(double psi) {
   const double h = 0.5 * psi;
   if (h >= -0.5 && h <= 0.5) {
     const double h2 = h * h;
-    double sine = -1.0 / 121645100408832000.0; // -1/19!
+    double sine = -1.0 / 121645100408832000.0;   // -1/19!
     double cosine = 1.0 / 2432902008176640000.0; // 1/20!
-    const double sineCoefficients[9] = {1.0 / 355687428096000.0, -1.0 / 1307674368000.0,
-                                        1.0 / 6227020800.0,      -1.0 / 39916800.0,
-                                        1.0 / 362880.0,          -1.0 / 5040.0,
-                                        1.0 / 120.0,             -1.0 / 6.0,
+    const double sineCoefficients[9] = {1.0 / 355687428096000.0,
+                                        -1.0 / 1307674368000.0,
+                                        1.0 / 6227020800.0,
+                                        -1.0 / 39916800.0,
+                                        1.0 / 362880.0,
+                                        -1.0 / 5040.0,
+                                        1.0 / 120.0,
+                                        -1.0 / 6.0,
                                         1.0};
-    const double cosineCoefficients[9] = {-1.0 / 6402373705728000.0, 1.0 / 20922789888000.0,
-                                          -1.0 / 87178291200.0,      1.0 / 479001600.0,
-                                          -1.0 / 3628800.0,          1.0 / 40320.0,
-                                          -1.0 / 720.0,              1.0 / 24.0,
+    const double cosineCoefficients[9] = {-1.0 / 6402373705728000.0,
+                                          1.0 / 20922789888000.0,
+                                          -1.0 / 87178291200.0,
+                                          1.0 / 479001600.0,
+                                          -1.0 / 3628800.0,
+                                          1.0 / 40320.0,
+                                          -1.0 / 720.0,
+                                          1.0 / 24.0,
                                           -0.5};
     for (int k = 0; k < 9; ++k) {
       sine = sine * h2 + sineCoefficients[k];
@@ -77,14 +85,6 @@ KOKKOS_INLINE_FUNCTION HalfAngle halfAngle(double psi) {
   }
   const double s = std::sin(0.25 * psi), c = std::cos(0.25 * psi);
   return {-2.0 * s * s, 2.0 * s * c};
-}
-
-/// cos(pb) - 1 and sin(pb) of the mean rotation pb = A + B of two half angles:
-/// cos(A + B) - 1 = (cos A - 1) cos B + (cos B - 1) - sin A sin B.
-KOKKOS_INLINE_FUNCTION void meanRotationFromHalves(const HalfAngle& a, const HalfAngle& b,
-                                                   double& cosineMinusOne, double& sine) {
-  cosineMinusOne = a.cosineMinusOne * (1.0 + b.cosineMinusOne) + b.cosineMinusOne - a.sine * b.sine;
-  sine = a.sine * (1.0 + b.cosineMinusOne) + (1.0 + a.cosineMinusOne) * b.sine;
 }
 
 /// Strains of a link whose dofs are d = (u1, v1, psi1, u2, v2, psi2).
@@ -167,39 +167,65 @@ KOKKOS_INLINE_FUNCTION double forceFromGradients(const LinkSection& link, const 
 }
 } // namespace detail
 
-/// linkForce() with the nodes' half angles of rotation given (the force kernels compute them
-/// once per node): the same force to round-off, without trigonometry, and in closed form (the
-/// explicit step's kernel: half the instructions of the gradient arrays' general form).
-KOKKOS_INLINE_FUNCTION double linkForce(const LinkSection& link, const double d[6],
-                                        const HalfAngle& first, const HalfAngle& second,
-                                        double f[6], LinkStrains* strains = nullptr) {
-  double cm1 = 0.0, s = 0.0;
-  meanRotationFromHalves(first, second, cm1, s);
+/// What the closed-form force of a link gives: f = (-fx, -fy, couple - moment, fx, fy,
+/// couple + moment), the strains and the stored energy.
+struct LinkForceTerms {
+  double fx = 0.0, fy = 0.0; ///< force on node 2 [N]
+  double couple = 0.0;       ///< l/2 (N Gamma - V (1 + Sigma)) on each node [N m]
+  double moment = 0.0;       ///< M = EI K [N m]
+  LinkStrains strains;
+  double energy = 0.0; ///< W [J]
+};
+
+/// The link force from the dofs and the nodes' half angles of rotation, in closed form and on
+/// scalars only (no arrays, no pointers: the form GCC vectorises over a batch of links, should a
+/// kernel want that). Without trigonometry: the same force as the general form to round-off.
+KOKKOS_INLINE_FUNCTION LinkForceTerms linkForceTerms(const LinkSection& link, double u1, double v1,
+                                                     double psi1, double u2, double v2, double psi2,
+                                                     const HalfAngle& first,
+                                                     const HalfAngle& second) {
+  // cos(pb) - 1 and sin(pb) of the mean rotation pb = A + B from the half angles:
+  // cos(A + B) - 1 = (cos A - 1) cos B + (cos B - 1) - sin A sin B.
+  const double cm1 = first.cosineMinusOne * (1.0 + second.cosineMinusOne) + second.cosineMinusOne -
+                     first.sine * second.sine;
+  const double s =
+      first.sine * (1.0 + second.cosineMinusOne) + (1.0 + first.cosineMinusOne) * second.sine;
   const double c = 1.0 + cm1;
-  const double dx = d[3] - d[0], dy = d[4] - d[1];
+  const double dx = u2 - u1, dy = v2 - v1;
   const double ex = link.axisX, ey = link.axisY, inverseLength = 1.0 / link.length;
   const double a = (ex * dx + ey * dy) * inverseLength;
   const double b = (-ey * dx + ex * dy) * inverseLength;
-  const double axial = cm1 + c * a + s * b;
-  const double shear = -s * (1.0 + a) + c * b;
-  const double curvature = (d[5] - d[2]) * inverseLength;
-  if (strains)
-    *strains = {axial, shear, curvature};
-  const double normal = link.axialStiffness * axial;
-  const double shearForce = link.shearStiffness * shear;
-  const double moment = link.bendingStiffness * curvature;
+  LinkForceTerms t;
+  t.strains = {cm1 + c * a + s * b, -s * (1.0 + a) + c * b, (psi2 - psi1) * inverseLength};
+  const double normal = link.axialStiffness * t.strains.axial;
+  const double shearForce = link.shearStiffness * t.strains.shear;
+  t.moment = link.bendingStiffness * t.strains.curvature;
   // l (N dSigma/dd + V dGamma/dd + M dK/dd): the translations take N along t1 = c e + s n and
   // V along t2 = -s e + c n; the rotations the couple l/2 (N Gamma - V (1 + Sigma)) and -+M.
-  const double fx = normal * (c * ex - s * ey) + shearForce * (-s * ex - c * ey);
-  const double fy = normal * (c * ey + s * ex) + shearForce * (-s * ey + c * ex);
-  const double couple = 0.5 * link.length * (normal * shear - shearForce * (1.0 + axial));
-  f[0] = -fx;
-  f[1] = -fy;
-  f[2] = couple - moment;
-  f[3] = fx;
-  f[4] = fy;
-  f[5] = couple + moment;
-  return 0.5 * link.length * (normal * axial + shearForce * shear + moment * curvature);
+  t.fx = normal * (c * ex - s * ey) + shearForce * (-s * ex - c * ey);
+  t.fy = normal * (c * ey + s * ex) + shearForce * (-s * ey + c * ex);
+  t.couple = 0.5 * link.length * (normal * t.strains.shear - shearForce * (1.0 + t.strains.axial));
+  t.energy =
+      0.5 * link.length *
+      (normal * t.strains.axial + shearForce * t.strains.shear + t.moment * t.strains.curvature);
+  return t;
+}
+
+/// linkForce() with the nodes' half angles of rotation given (the force kernels compute them
+/// once per node): linkForceTerms() as the six components of f.
+KOKKOS_INLINE_FUNCTION double linkForce(const LinkSection& link, const double d[6],
+                                        const HalfAngle& first, const HalfAngle& second,
+                                        double f[6], LinkStrains* strains = nullptr) {
+  const LinkForceTerms t = linkForceTerms(link, d[0], d[1], d[2], d[3], d[4], d[5], first, second);
+  if (strains)
+    *strains = t.strains;
+  f[0] = -t.fx;
+  f[1] = -t.fy;
+  f[2] = t.couple - t.moment;
+  f[3] = t.fx;
+  f[4] = t.fy;
+  f[5] = t.couple + t.moment;
+  return t.energy;
 }
 
 KOKKOS_INLINE_FUNCTION double linkForce(const LinkSection& link, const double d[6], double f[6],
