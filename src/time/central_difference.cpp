@@ -62,6 +62,7 @@ struct RowLoads {
     s.loadedRowForces(t, now);
     copyToDevice(now, nowDevice);
   }
+  /// Copies `now` (set by a restart) to the device.
   void copyNowToDevice() { copyToDevice(now, nowDevice); }
   /// F_ext(t_{n+1}) at time t.
   void setNext(const DynamicState& s, double t) {
