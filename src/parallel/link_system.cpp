@@ -444,6 +444,21 @@ void LinkSystem::buildOverlap() {
   }
   overlapDisplacement_ = Teuchos::null; // made again on first use
   overlapPrevious_ = Teuchos::null;
+  ghostDisplacement_ = Teuchos::null;
+  ghostImporter_ = Teuchos::null;
+  overlapOther_ = Teuchos::null;
+}
+
+Vector LinkSystem::stateDisplacement() {
+  if (importer_ == Teuchos::null)
+    return Vector(ownedMap_);
+  overlapDisplacement_ = Teuchos::rcp(new Vector(overlapMap_));
+  const std::vector<int> ghosts(localNodes_.begin() + numOwnedNodes_, localNodes_.end());
+  const auto ghostMap = dofMap(ghosts, comm_);
+  ghostDisplacement_ =
+      Teuchos::rcp(new Vector(*overlapDisplacement_, ghostMap, 3 * numOwnedNodes_));
+  ghostImporter_ = Teuchos::rcp(new Import(ownedMap_, ghostMap));
+  return Vector(*overlapDisplacement_, ownedMap_, 0);
 }
 
 namespace {
@@ -458,10 +473,20 @@ auto dofValues(const Vector& v) {
 LinkSystem::Gathered LinkSystem::gather(const Vector& d, Teuchos::RCP<Vector>& overlap) const {
   if (importer_ == Teuchos::null)
     return dofValues(d);
-  if (overlap == Teuchos::null)
-    overlap = Teuchos::rcp(new Vector(overlapMap_));
-  overlap->doImport(d, *importer_, Tpetra::INSERT);
-  return dofValues(*overlap);
+  Teuchos::RCP<Vector>* target = &overlap;
+  if (ghostDisplacement_ != Teuchos::null && &overlap == &overlapDisplacement_) {
+    // The state's displacement is the owned part of overlapDisplacement_: it needs its ghosts
+    // only, and any other vector must not be imported over it.
+    if (dofValues(d).data() == dofValues(*overlapDisplacement_).data()) {
+      ghostDisplacement_->doImport(d, *ghostImporter_, Tpetra::INSERT);
+      return dofValues(*overlapDisplacement_);
+    }
+    target = &overlapOther_;
+  }
+  if (*target == Teuchos::null)
+    *target = Teuchos::rcp(new Vector(overlapMap_));
+  (*target)->doImport(d, *importer_, Tpetra::INSERT);
+  return dofValues(**target);
 }
 
 namespace {

@@ -17,7 +17,7 @@
 namespace fracsim {
 
 DynamicState::DynamicState(IntegratorContext& c)
-    : context(c), d(c.system.ownedMap()), v(c.system.ownedMap()), a(c.system.ownedMap()),
+    : context(c), d(c.system.stateDisplacement()), v(c.system.ownedMap()), a(c.system.ownedMap()),
       mass(c.system.ownedMap()), inverseMass(c.system.ownedMap()),
       ownedConditions_(c.model.conditions, c.system.ownedNodes(), c.model.lattice.numNodes()) {
   const Model& model = c.model;

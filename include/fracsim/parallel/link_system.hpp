@@ -67,9 +67,12 @@ struct LinkSections {
     const LinkGeometry g = geometry(k);
     const double area = g.facet * thickness;
     const double secondMoment = thickness * g.facet * g.facet * g.facet / 12.0;
-    return {g.length,           g.axisX,
-            g.axisY,            youngsModulus * area,
-            shearModulus * area, youngsModulus * secondMoment};
+    return {g.length,
+            g.axisX,
+            g.axisY,
+            youngsModulus * area,
+            shearModulus * area,
+            youngsModulus * secondMoment};
   }
 };
 
@@ -124,6 +127,12 @@ public:
   const Teuchos::RCP<const Comm>& comm() const { return comm_; }
   /// The MPI communicator under comm().
   MPI_Comm mpiComm() const;
+
+  /// A vector of the owned dofs for the displacement of a run's state: on several ranks it is the
+  /// owned part of the overlap vector the kernels read, so that gathering it imports the ghosts
+  /// only instead of copying every owned dof first (one rank needs no overlap at all). Other
+  /// vectors, and this one after contact has added ghosts, are gathered whole.
+  Vector stateDisplacement();
 
   /// The owned entries of a per-global-dof array (3 per node), into `owned`.
   void scatterOwned(const std::vector<double>& global, Vector& owned) const;
@@ -243,13 +252,18 @@ private:
   Teuchos::RCP<const Import> importer_;
   mutable Teuchos::RCP<const CrsGraph> graph_;       ///< built on first use (buildGraph)
   mutable Teuchos::RCP<Vector> overlapDisplacement_; ///< see gather()
-  mutable Teuchos::RCP<Vector> overlapPrevious_;     ///< the stress-averaged forces' d_n
-  mutable Teuchos::RCP<Vector> scratchForce_; ///< findFailures' unused forces, made on first use
+  /// With stateDisplacement(): the ghost rows of overlapDisplacement_, and their import.
+  Teuchos::RCP<Vector> ghostDisplacement_;
+  Teuchos::RCP<const Import> ghostImporter_;
+  /// gather()'s overlap for the other vectors then (made on first use: implicit schemes only).
+  mutable Teuchos::RCP<Vector> overlapOther_;
+  mutable Teuchos::RCP<Vector> overlapPrevious_; ///< the stress-averaged forces' d_n
+  mutable Teuchos::RCP<Vector> scratchForce_;    ///< findFailures' unused forces, made on first use
   std::vector<int> ownedNodes_, localNodes_, localLinks_, ownedLinks_;
   int numOwnedNodes_ = 0;
   double typicalStiffness_ = 0.0;
 
-  Kokkos::View<LinkEnds*, DeviceType> linkNodes_;           ///< local node indices per link
+  Kokkos::View<LinkEnds*, DeviceType> linkNodes_; ///< local node indices per link
   LinkSections linkSection_; ///< reference geometry and stiffness per local link
   Kokkos::View<unsigned char*, DeviceType> linkState_;      ///< kIntact | kCountsEnergy bits
   Kokkos::View<LinkThresholds*, DeviceType> linkThreshold_; ///< eps_cr, psi_cr per link
