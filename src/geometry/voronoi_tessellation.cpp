@@ -3,6 +3,8 @@
 
 #include "fracsim/geometry/tessellation.hpp"
 
+#include "fracsim/compressed_rows.hpp"
+
 #include <CGAL/Delaunay_triangulation_2.h>
 #include <CGAL/Exact_predicates_inexact_constructions_kernel.h>
 #include <CGAL/Triangulation_vertex_base_with_info_2.h>
@@ -80,14 +82,9 @@ void dropTinyEdges(LabelledPolygon& poly, double tolerance) {
 
 namespace {
 
-/// Per node, its Delaunay neighbours in ascending id order, as compressed rows: node i's are
-/// node[start[i] .. start[i+1]). The triangulation is gone when this returns: it is the largest
-/// thing lattice generation holds.
-struct Neighbours {
-  std::vector<int> start, node;
-};
-
-Neighbours delaunayNeighbours(const std::vector<Point2>& nuclei) {
+/// Per node, its Delaunay neighbours in ascending id order, as compressed rows. The
+/// triangulation is gone when this returns: it is the largest thing lattice generation holds.
+CompressedRows delaunayNeighbours(const std::vector<Point2>& nuclei) {
   const int n = static_cast<int>(nuclei.size());
   Delaunay delaunay;
   {
@@ -99,31 +96,19 @@ Neighbours delaunayNeighbours(const std::vector<Point2>& nuclei) {
   }
   if (static_cast<int>(delaunay.number_of_vertices()) != n)
     throw std::invalid_argument("two nuclei coincide");
-  Neighbours neighbours;
-  neighbours.start.assign(static_cast<std::size_t>(n) + 1, 0);
-  auto ends = [](const auto& edge) {
-    return std::pair<int, int>{edge.first->vertex(Delaunay::cw(edge.second))->info(),
-                               edge.first->vertex(Delaunay::ccw(edge.second))->info()};
-  };
-  for (auto edge = delaunay.finite_edges_begin(); edge != delaunay.finite_edges_end(); ++edge) {
-    const auto [a, b] = ends(*edge);
-    ++neighbours.start[a + 1];
-    ++neighbours.start[b + 1];
-  }
-  for (int i = 0; i < n; ++i)
-    neighbours.start[i + 1] += neighbours.start[i];
-  neighbours.node.resize(static_cast<std::size_t>(neighbours.start[n]));
-  std::vector<int> next(neighbours.start.begin(), neighbours.start.end() - 1);
-  for (auto edge = delaunay.finite_edges_begin(); edge != delaunay.finite_edges_end(); ++edge) {
-    const auto [a, b] = ends(*edge);
-    neighbours.node[next[a]++] = b;
-    neighbours.node[next[b]++] = a;
-  }
+  CompressedRows neighbours = compressedRows(n, [&](const auto& add) {
+    for (auto edge = delaunay.finite_edges_begin(); edge != delaunay.finite_edges_end(); ++edge) {
+      const int a = edge->first->vertex(Delaunay::cw(edge->second))->info();
+      const int b = edge->first->vertex(Delaunay::ccw(edge->second))->info();
+      add(a, b);
+      add(b, a);
+    }
+  });
   // CGAL's insertion order is randomised; clipping in id order makes the cells bitwise
   // reproducible from the nuclei alone.
   for (int i = 0; i < n; ++i)
-    std::sort(neighbours.node.begin() + neighbours.start[i],
-              neighbours.node.begin() + neighbours.start[i + 1]);
+    std::sort(neighbours.value.begin() + neighbours.start[i],
+              neighbours.value.begin() + neighbours.start[i + 1]);
   return neighbours;
 }
 
@@ -136,7 +121,7 @@ Lattice clippedVoronoi(std::vector<Point2> nuclei, const Box& domain) {
   for (int i = 0; i < n; ++i)
     if (!domain.contains(nuclei[i]))
       throw std::invalid_argument("nucleus " + std::to_string(i) + " lies outside the domain");
-  const Neighbours neighbours = delaunayNeighbours(nuclei);
+  const CompressedRows neighbours = delaunayNeighbours(nuclei);
 
   // Tolerances relative to the domain size: far below any physical facet, far above round-off.
   const double scale = std::max(domain.xmax - domain.xmin, domain.ymax - domain.ymin);
@@ -164,7 +149,7 @@ Lattice clippedVoronoi(std::vector<Point2> nuclei, const Box& domain) {
                    {domain.xmin, domain.ymax}};
     cell.label.assign(4, kDomainEdge);
     for (int e = neighbours.start[i]; e < neighbours.start[i + 1]; ++e) {
-      const int j = neighbours.node[e];
+      const int j = neighbours.value[e];
       const Point2 mid{0.5 * (nuclei[i].x + nuclei[j].x), 0.5 * (nuclei[i].y + nuclei[j].y)};
       const Point2 normal{nuclei[j].x - nuclei[i].x, nuclei[j].y - nuclei[i].y};
       const double planeTolerance = lengthTolerance * std::hypot(normal.x, normal.y);

@@ -1,5 +1,6 @@
 #include "fracsim/parallel/link_system.hpp"
 
+#include "fracsim/compressed_rows.hpp"
 #include "fracsim/io/run_times.hpp"
 #include "fracsim/parallel/contact_system.hpp"
 #include "fracsim/parallel/gather.hpp"
@@ -304,28 +305,20 @@ double LinkSystem::initialStiffnessGershgorinBound() const {
   const int numOwned = numOwnedNodes_;
   const auto nodesHost = Kokkos::create_mirror_view_and_copy(Kokkos::HostSpace(), linkNodes_);
   const int numLocalLinks = static_cast<int>(nodesHost.extent(0));
-  // incidence[incidenceStart[i] .. incidenceStart[i+1]) = 2 k + a for each link k whose end a
-  // is owned node i.
-  Kokkos::View<int*, DeviceType> incidenceStart("link incidence start", numOwned + 1);
-  auto startHost = Kokkos::create_mirror_view(incidenceStart);
-  Kokkos::deep_copy(startHost, 0);
-  for (int k = 0; k < numLocalLinks; ++k)
-    for (int a = 0; a < 2; ++a)
-      if (nodesHost(k)[a] < numOwned)
-        ++startHost(nodesHost(k)[a] + 1);
-  for (int i = 0; i < numOwned; ++i)
-    startHost(i + 1) += startHost(i);
-  Kokkos::View<int*, DeviceType> incidence("link incidence", startHost(numOwned));
-  {
-    auto incidenceHost = Kokkos::create_mirror_view(incidence);
-    std::vector<int> next(startHost.data(), startHost.data() + numOwned);
+  // Row i of the incidence: 2 k + a for each link k whose end a is owned node i, in link order.
+  const CompressedRows incidenceRows = compressedRows(numOwned, [&](const auto& add) {
     for (int k = 0; k < numLocalLinks; ++k)
       for (int a = 0; a < 2; ++a)
         if (nodesHost(k)[a] < numOwned)
-          incidenceHost(next[nodesHost(k)[a]]++) = 2 * k + a;
-    Kokkos::deep_copy(incidence, incidenceHost);
-  }
-  Kokkos::deep_copy(incidenceStart, startHost);
+          add(nodesHost(k)[a], 2 * k + a);
+  });
+  // On the device (the host arrays themselves where the device is the host: no second copy).
+  using HostInts =
+      Kokkos::View<const int*, Kokkos::HostSpace, Kokkos::MemoryTraits<Kokkos::Unmanaged>>;
+  const auto incidenceStart = Kokkos::create_mirror_view_and_copy(
+      DeviceType::memory_space(), HostInts(incidenceRows.start.data(), incidenceRows.start.size()));
+  const auto incidence = Kokkos::create_mirror_view_and_copy(
+      DeviceType::memory_space(), HostInts(incidenceRows.value.data(), incidenceRows.value.size()));
   // The lumped mass (m, J) per local node.
   const std::size_t numLocal = localNodes_.size();
   Kokkos::View<double* [2], DeviceType> cellMass("lumped mass", numLocal);
