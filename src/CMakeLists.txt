@@ -11,7 +11,6 @@ add_library(fracsim_core SHARED
   geometry/point_sets.cpp
   geometry/regular_source.cpp
   geometry/voronoi_source.cpp
-  geometry/voronoi_tessellation.cpp
   io/field_writer.cpp
   io/histories.cpp
   io/input_deck.cpp
@@ -52,9 +51,15 @@ target_link_libraries(fracsim_core
   PRIVATE trilinos_nox trilinos_stratimikos trilinos_stratimikosbelos trilinos_stratimikosamesos2
           trilinos_ifpack2-adapters trilinos_muelu-adapters trilinos_thyratpetra
   PRIVATE fracsim_warnings HDF5::HDF5 PkgConfig::CAIRO)
-# CGAL stays in the tessellation unit; only it gets CGAL's flags (-frounding-math).
-set_source_files_properties(geometry/voronoi_tessellation.cpp PROPERTIES COMPILE_OPTIONS "-frounding-math")
-target_link_libraries(fracsim_core PRIVATE CGAL::CGAL)
+# CGAL stays in the tessellation unit: it alone is compiled with CGAL's usage requirements, whose
+# -frounding-math, on every unit, had kept GCC from folding constants (a division per Taylor
+# coefficient of the half angles, a quarter of an explicit step). fracsim_core takes its objects
+# and CGAL's libraries only.
+add_library(fracsim_tessellation OBJECT geometry/voronoi_tessellation.cpp)
+set_target_properties(fracsim_tessellation PROPERTIES POSITION_INDEPENDENT_CODE ON)
+target_include_directories(fracsim_tessellation PRIVATE ${PROJECT_SOURCE_DIR}/include)
+target_link_libraries(fracsim_tessellation PRIVATE CGAL::CGAL fracsim_warnings)
+target_link_libraries(fracsim_core PRIVATE fracsim_tessellation)
 
 add_executable(fracsim app/main.cpp)
 target_link_libraries(fracsim PRIVATE fracsim_core fracsim_warnings)
