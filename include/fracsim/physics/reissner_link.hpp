@@ -51,33 +51,30 @@ struct HalfAngle {
 };
 
 /// Lattice rotations are small: up to |psi| = 1 rad the Taylor series of sin(h) and cos(h) - 1
-/// (h = psi/2, to h^19 and h^20: the next terms are below 1e-27 of the result) cost a third of
-/// a library sincos, which was 8 % of an explicit step.
+/// (h = psi/2, to h^15 and h^16: the first terms left out are below 1e-19 of the result, a
+/// thousandth of its rounding) cost a third of a library sincos, which was 8 % of an explicit
+/// step. Two terms more, as before, had cost a fifth more for nothing.
 KOKKOS_INLINE_FUNCTION HalfAngle halfAngle(double psi) {
   const double h = 0.5 * psi;
   if (h >= -0.5 && h <= 0.5) {
     const double h2 = h * h;
-    double sine = -1.0 / 121645100408832000.0;   // -1/19!
-    double cosine = 1.0 / 2432902008176640000.0; // 1/20!
-    const double sineCoefficients[9] = {1.0 / 355687428096000.0,
-                                        -1.0 / 1307674368000.0,
-                                        1.0 / 6227020800.0,
+    double sine = -1.0 / 1307674368000.0;   // -1/15!
+    double cosine = 1.0 / 20922789888000.0; // 1/16!
+    const double sineCoefficients[7] = {1.0 / 6227020800.0,
                                         -1.0 / 39916800.0,
                                         1.0 / 362880.0,
                                         -1.0 / 5040.0,
                                         1.0 / 120.0,
                                         -1.0 / 6.0,
                                         1.0};
-    const double cosineCoefficients[9] = {-1.0 / 6402373705728000.0,
-                                          1.0 / 20922789888000.0,
-                                          -1.0 / 87178291200.0,
+    const double cosineCoefficients[7] = {-1.0 / 87178291200.0,
                                           1.0 / 479001600.0,
                                           -1.0 / 3628800.0,
                                           1.0 / 40320.0,
                                           -1.0 / 720.0,
                                           1.0 / 24.0,
                                           -0.5};
-    for (int k = 0; k < 9; ++k) {
+    for (int k = 0; k < 7; ++k) {
       sine = sine * h2 + sineCoefficients[k];
       cosine = cosine * h2 + cosineCoefficients[k];
     }
