@@ -95,11 +95,16 @@ private:
 ///   a = M^-1 (F_ext(t_{n+1}) - F_int - C v_{n+1/2}),  v_{n+3/2} = v_{n+1/2} + dt a,
 /// and the sums 1/2 v_{n+1/2}' M v_{n+3/2}, mean F_ext . dd and C v . dd with dd = dt v_{n+1/2};
 /// with WithMean (output steps) also the mean velocity (v_{n+1/2} + v_{n+3/2}) / 2.
+/// One work item is a block of kRows rows whose sums run in registers: added to the reduction's
+/// memory row by row, every store of a velocity could alias them, and the chain of loads and
+/// stores through memory was most of the pass. The rows are added in the same order as one by
+/// one, so the sums are bit for bit those of a row-by-row pass.
 template <bool WithMean> struct LeapfrogUpdate : LeapfrogSums {
   using View = Kokkos::View<double**, Kokkos::LayoutLeft, DeviceType>;
   using ConstView = Kokkos::View<const double**, Kokkos::LayoutLeft, DeviceType>;
   using value_type = double[];
   using size_type = int;
+  static constexpr int kRows = 64;
   const unsigned value_count = 3;
 
   ConstView internal, damping, mass, inverseMass;
@@ -110,25 +115,37 @@ template <bool WithMean> struct LeapfrogUpdate : LeapfrogSums {
   double dt;
   bool damped, loaded;
 
-  KOKKOS_INLINE_FUNCTION void operator()(const int row, double sums[]) const {
-    double load = 0.0, nextLoad = 0.0;
-    const int slot = loaded ? loadSlot(row) : -1;
-    if (slot >= 0) {
-      load = external(slot);
-      nextLoad = nextExternal(slot);
+  /// The number of work items for `rows` rows.
+  static int blocks(int rows) { return (rows + kRows - 1) / kRows; }
+
+  KOKKOS_INLINE_FUNCTION void operator()(const int block, double sums[]) const {
+    double kinetic = sums[kKinetic], externalWork = sums[kExternalWork],
+           dampingWork = sums[kDampingWork];
+    const int first = block * kRows, numRows = static_cast<int>(velocity.extent(0));
+    const int end = numRows - first < kRows ? numRows : first + kRows;
+    for (int row = first; row < end; ++row) {
+      double load = 0.0, nextLoad = 0.0;
+      const int slot = loaded ? loadSlot(row) : -1;
+      if (slot >= 0) {
+        load = external(slot);
+        nextLoad = nextExternal(slot);
+      }
+      const double p = velocity(row, 0);
+      const double c = damped ? damping(row, 0) : 0.0;
+      const double a = inverseMass(row, 0) * ((nextLoad - internal(row, 0)) - c);
+      const double v = p + dt * a;
+      velocity(row, 0) = v;
+      if constexpr (WithMean)
+        mean(row, 0) = 0.5 * p + 0.5 * v;
+      const double increment = dt * p;
+      kinetic += mass(row, 0) * p * v;
+      if (slot >= 0) // elsewhere the term is 0 and adding it changes no sum
+        externalWork += (0.5 * load + 0.5 * nextLoad) * increment;
+      dampingWork += c * increment;
     }
-    const double p = velocity(row, 0);
-    const double c = damped ? damping(row, 0) : 0.0;
-    const double a = inverseMass(row, 0) * ((nextLoad - internal(row, 0)) - c);
-    const double v = p + dt * a;
-    velocity(row, 0) = v;
-    if constexpr (WithMean)
-      mean(row, 0) = 0.5 * p + 0.5 * v;
-    const double increment = dt * p;
-    sums[kKinetic] += mass(row, 0) * p * v;
-    if (slot >= 0) // elsewhere the term is 0 and adding it changes no sum
-      sums[kExternalWork] += (0.5 * load + 0.5 * nextLoad) * increment;
-    sums[kDampingWork] += c * increment;
+    sums[kKinetic] = kinetic;
+    sums[kExternalWork] = externalWork;
+    sums[kDampingWork] = dampingWork;
   }
   KOKKOS_INLINE_FUNCTION void init(double sums[]) const {
     for (unsigned i = 0; i < value_count; ++i)
@@ -265,10 +282,10 @@ public:
       update.dt = dt;
       update.damped = damped;
       Sums local{};
-      Kokkos::parallel_reduce(
-          "leapfrog update",
-          Kokkos::RangePolicy<ExecutionSpace>(0, static_cast<int>(update.velocity.extent(0))),
-          update, local.data());
+      Kokkos::parallel_reduce("leapfrog update",
+                              Kokkos::RangePolicy<ExecutionSpace>(
+                                  0, update.blocks(static_cast<int>(update.velocity.extent(0)))),
+                              update, local.data());
       return local;
     };
     auto updateVelocity = [&](bool withMean) {
