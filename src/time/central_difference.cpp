@@ -98,13 +98,14 @@ private:
 /// One work item is a block of kRows rows whose sums run in registers: added to the reduction's
 /// memory row by row, every store of a velocity could alias them, and the chain of loads and
 /// stores through memory was most of the pass. The rows are added in the same order as one by
-/// one, so the sums are bit for bit those of a row-by-row pass.
+/// one, so the sums are bit for bit those of a row-by-row pass. On a GPU, one row per thread.
 template <bool WithMean> struct LeapfrogUpdate : LeapfrogSums {
   using View = Kokkos::View<double**, Kokkos::LayoutLeft, DeviceType>;
   using ConstView = Kokkos::View<const double**, Kokkos::LayoutLeft, DeviceType>;
   using value_type = double[];
   using size_type = int;
-  static constexpr int kRows = 64;
+  static constexpr int kRows =
+      Kokkos::SpaceAccessibility<ExecutionSpace, Kokkos::HostSpace>::accessible ? 64 : 1;
   const unsigned value_count = 3;
 
   ConstView internal, damping, mass, inverseMass;
