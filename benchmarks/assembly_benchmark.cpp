@@ -14,6 +14,7 @@
 //     1e-6 s, KLU2's numeric factorisation (its symbolic one done once, before) and the solve.
 //     time_step_benchmark's EnergyDecaying gives the whole iteration on the same lattices.
 
+#include "fracsim/app/floating_point.hpp"
 #include "fracsim/geometry/tessellation.hpp"
 #include "fracsim/parallel/link_system.hpp"
 #include "fracsim/parallel/partition.hpp"
@@ -245,6 +246,7 @@ BENCHMARK(ImplicitStepParts)->Arg(34000)->Iterations(3)->Unit(benchmark::kMillis
 } // namespace
 
 int main(int argc, char** argv) {
+  fracsim::flushSubnormalsToZero(); // as the fracsim program runs
   Tpetra::ScopeGuard tpetra(&argc, &argv);
   fracsim::benchmarks::runOnAllRanks(argc, argv);
   bench.clear(); // before Kokkos is finalised

@@ -8,6 +8,7 @@
 //   ContactListing: the same with the candidates listed again (the bin grid and the pair
 //     list), which a run pays once the cells moved by half the skin.
 
+#include "fracsim/app/floating_point.hpp"
 #include "fracsim/geometry/tessellation.hpp"
 #include "fracsim/parallel/contact_system.hpp"
 #include "fracsim/parallel/partition.hpp"
@@ -103,6 +104,7 @@ BENCHMARK(ContactListing)->Arg(100000)->Iterations(6)->Unit(benchmark::kMillisec
 } // namespace
 
 int main(int argc, char** argv) {
+  fracsim::flushSubnormalsToZero(); // as the fracsim program runs
   Tpetra::ScopeGuard tpetra(&argc, &argv);
   fracsim::benchmarks::runOnAllRanks(argc, argv);
   bench.clear(); // before Kokkos is finalised

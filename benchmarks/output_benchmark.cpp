@@ -9,6 +9,7 @@
 // Rates are over wall time (the file system works while the processes wait). The files go to a
 // scratch folder under the system's temporary directory, removed at the end.
 
+#include "fracsim/app/floating_point.hpp"
 #include "fracsim/geometry/tessellation.hpp"
 #include "fracsim/io/field_writer.hpp"
 #include "fracsim/parallel/partition.hpp"
@@ -121,6 +122,7 @@ BENCHMARK(FieldsLattice)->Arg(100000)->Iterations(3)->UseRealTime()->Unit(benchm
 } // namespace
 
 int main(int argc, char** argv) {
+  fracsim::flushSubnormalsToZero(); // as the fracsim program runs
   Tpetra::ScopeGuard tpetra(&argc, &argv);
   fracsim::benchmarks::runOnAllRanks(argc, argv);
   bench.clear(); // before Kokkos is finalised

@@ -13,6 +13,7 @@
 //     dominated by its mass term; the default from 1 500 dofs on), 2: CG + MueLu, 3: GMRES +
 //     MueLu, 4: KLU2 (one rank only; the default below 1 500 dofs).
 
+#include "fracsim/app/floating_point.hpp"
 #include "fracsim/app/simulation.hpp"
 
 #include "mpi_benchmark_main.hpp"
@@ -232,6 +233,7 @@ BENCHMARK(EnergyDecaying)
 } // namespace
 
 int main(int argc, char** argv) {
+  fracsim::flushSubnormalsToZero(); // as the fracsim program runs
   Tpetra::ScopeGuard tpetra(&argc, &argv);
   fracsim::benchmarks::runOnAllRanks(argc, argv);
   return 0;

@@ -1,5 +1,6 @@
 // fracsim: the program. Everything but MPI start-up lives in the library (runCommandLine).
 
+#include "fracsim/app/floating_point.hpp"
 #include "fracsim/app/simulation.hpp"
 
 #include <Tpetra_Core.hpp>
@@ -8,6 +9,7 @@
 #include <iostream>
 
 int main(int argc, char* argv[]) {
+  fracsim::flushSubnormalsToZero();
   MPI_Init(&argc, &argv);
   int status = 0;
   {
