@@ -1,7 +1,8 @@
 <!--
   Benchmark deck (scripts/run-benchmarks, whole-program explicit runs): a regular triangular
   lattice of 100 x 100 = 10000 nodes at 2 mm spacing, central differences
-  with fracture checking on, contact off, 200 steps; the
+  with fracture checking on, contact off, 1000 steps (a steady state: two
+  field outputs and the first steps are a few per cent of them, not a sixth); the
   left half moves at 1 cm/s, nothing breaks. Outputs only at the first and last step, so the run-time
   summary at the end gives the explicit step's link-steps per second per rank.
 -->
@@ -35,7 +36,7 @@
   <ParameterList name="Time Integrator">
     <Parameter name="Type" type="string" value="Central Difference"/>
     <Parameter name="Time Step" type="double" value="1.0e-7"/>
-    <Parameter name="Final Time" type="double" value="200.0e-7"/>
+    <Parameter name="Final Time" type="double" value="1000.0e-7"/>
   </ParameterList>
   <ParameterList name="Output">
     <Parameter name="Directory" type="string" value="results/triangular_10k"/>
