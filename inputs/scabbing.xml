@@ -16,8 +16,8 @@
   350, 500 and 1000 microseconds.
   Expected (measured, 10 000 cells, seed 1): the cells under the impact are crushed, a spall crack
   runs parallel to the bottom face about 10 mm above it under the load, and a vertical crack joins
-  the two; about 2 700 of the 29 522 links break. By 1000 microseconds the scabbed cells move
-  away from the bottom face at up to 1.2 m/s, by up to 1 mm, rotating by up to 0.1 rad; the
+  the two; about 2 800 of the 29 522 links break. By 1000 microseconds the scabbed cells move
+  away from the bottom face at up to 1.3 m/s, by up to 1.2 mm, rotating by up to 0.17 rad; the
   pictures draw displacements ten times larger (Picture Magnification) so that they show.
   A stronger or longer pulse crushes the beam; a pulse of 1e4 N cracks only corners.
 -->
@@ -76,7 +76,8 @@
   <ParameterList name="Output">
     <Parameter name="Directory" type="string" value="results/scabbing"/>
     <Parameter name="Interval" type="int" value="100"/>
-    <Parameter name="Tracked Nodes" type="Array(int)" value="{0}"/>
+    <!-- the cell at the middle of the bottom face, under the impact: it scabs off -->
+    <Parameter name="Tracked Points" type="Array(double)" value="{0.2, 0.0}"/>
     <Parameter name="Snapshot Times" type="Array(double)" value="{3.5e-4, 5.0e-4, 1.0e-3}"/>
     <Parameter name="Picture Magnification" type="double" value="10.0"/>
   </ParameterList>

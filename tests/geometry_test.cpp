@@ -129,6 +129,27 @@ TEST(Voronoi, NucleiRespectTheMinimumDistance) {
   EXPECT_LT(closest, 1.2 * minDistance); // the constraint is active, not vacuous
 }
 
+TEST(Voronoi, NucleiAreNumberedAlongAHilbertCurve) {
+  // Consecutive ids are neighbouring cells: the step between them is about one cell size, with
+  // no jump longer than a few, in a wide and in a tall domain (a row of squares, each with its
+  // curve). Drawn in random order the mean step would be about a third of the domain (17 mm).
+  for (const Box& domain : {kDomain, Box{0.0, 0.0, 0.05, 0.13}}) {
+    const auto nuclei = randomNuclei(domain, 0.002, 0.001, 3);
+    double total = 0.0, longest = 0.0;
+    for (std::size_t a = 1; a < nuclei.size(); ++a) {
+      const double step = std::hypot(nuclei[a].x - nuclei[a - 1].x, nuclei[a].y - nuclei[a - 1].y);
+      total += step;
+      longest = std::max(longest, step);
+    }
+    EXPECT_LT(total / (nuclei.size() - 1), 1.5 * 0.002) << domain.ymax;
+    EXPECT_LT(longest, 5.0 * 0.002) << domain.ymax;
+    // The curve starts in the corner at (xmin, ymin).
+    EXPECT_LT(std::hypot(nuclei.front().x - domain.xmin, nuclei.front().y - domain.ymin),
+              5.0 * 0.002)
+        << domain.ymax;
+  }
+}
+
 TEST(Voronoi, SameSeedGivesSameLatticeAndAnotherSeedAnother) {
   const Lattice a = voronoi(11), b = voronoi(11), c = voronoi(12);
   ASSERT_EQ(a.numNodes(), b.numNodes());

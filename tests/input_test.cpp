@@ -65,8 +65,8 @@ TEST(Deck, SmallDeckIsValidAndGetsEveryDefault) {
       1.0);
   EXPECT_FALSE(model.deck.sublist("Loads").sublist("pull").isParameter("Region"));
   ASSERT_EQ(model.conditions.dirichlet.size(), 1u);
-  EXPECT_EQ(model.conditions.loads.front().nodes, (std::vector<int>{5, 6}));
-  EXPECT_EQ(model.output.trackedNodes, (std::vector<int>{1, 12}));
+  EXPECT_EQ(model.conditions.loads.front().nodes, (std::vector<int>{28, 131}));
+  EXPECT_EQ(model.output.trackedNodes, (std::vector<int>{115, 184}));
   // The filled deck validates again as it is (what deck.xml holds is a valid deck).
   ParameterList again = model.deck;
   EXPECT_NO_THROW(validateDeck(again));

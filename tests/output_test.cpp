@@ -264,7 +264,7 @@ TEST(CrackPictures, DrawnAtTheSnapshotTimesAsPngFiles) {
   std::ifstream in(std::string(FRACSIM_TEST_DATA) + "/small_deck.xml");
   std::string deck((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
   const std::string tracked =
-      R"xml(<Parameter name="Tracked Nodes" type="Array(int)" value="{1, 12}"/>)xml";
+      R"xml(<Parameter name="Tracked Nodes" type="Array(int)" value="{115, 184}"/>)xml";
   ASSERT_NE(deck.find(tracked), std::string::npos);
   deck.replace(
       deck.find(tracked), tracked.size(),
@@ -291,7 +291,7 @@ TEST(TrackedHistory, RowsAtTheTrackedIntervalFieldsAtTheInterval) {
   std::ifstream in(std::string(FRACSIM_TEST_DATA) + "/small_deck.xml");
   const std::string plain((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
   const std::string tracked =
-      R"xml(<Parameter name="Tracked Nodes" type="Array(int)" value="{1, 12}"/>)xml";
+      R"xml(<Parameter name="Tracked Nodes" type="Array(int)" value="{115, 184}"/>)xml";
   ASSERT_NE(plain.find(tracked), std::string::npos);
   std::string fine = plain;
   fine.replace(fine.find(tracked), tracked.size(),

@@ -1,9 +1,13 @@
 #include "fracsim/geometry/tessellation.hpp"
 
+#include <algorithm>
 #include <cmath>
+#include <cstdint>
 #include <random>
 #include <stdexcept>
 #include <string>
+#include <utility>
+#include <vector>
 
 namespace fracsim {
 
@@ -20,6 +24,58 @@ long wholePitches(double length, double pitch) {
   const double ratio = length / pitch;
   const long count = std::lround(ratio);
   return (count >= 1 && std::abs(ratio - static_cast<double>(count)) <= 1e-9 * ratio) ? count : -1;
+}
+
+/// Position of cell (x, y) of a 2^order x 2^order grid along the Hilbert curve through it.
+std::uint64_t hilbertIndex(std::uint32_t x, std::uint32_t y, int order) {
+  std::uint64_t index = 0;
+  for (std::uint32_t half = 1u << (order - 1); half > 0; half >>= 1) {
+    const std::uint32_t rx = (x & half) ? 1 : 0, ry = (y & half) ? 1 : 0;
+    index += static_cast<std::uint64_t>(half) * half * ((3 * rx) ^ ry);
+    if (ry == 0) { // rotate the quadrant so that the curve runs on through it
+      if (rx == 1) {
+        x = half - 1 - (x & (half - 1));
+        y = half - 1 - (y & (half - 1));
+      }
+      std::swap(x, y);
+    }
+    x &= half - 1;
+    y &= half - 1;
+  }
+  return index;
+}
+
+/// The points in the order of a Hilbert curve through `domain` (stable for equal keys). An
+/// elongated domain is a row of near-squares (as many as its aspect ratio, rounded up, each at
+/// most as long as the domain is wide) along its long side, each with its own curve: a curve
+/// starts in one corner of its piece and ends in the next corner along the row, where the next
+/// piece's begins, so the order never jumps across the domain or into empty space.
+void sortAlongHilbertCurve(std::vector<Point2>& points, const Box& domain) {
+  constexpr int order = 16;
+  const double cells = static_cast<double>(1u << order);
+  const double width = domain.xmax - domain.xmin, height = domain.ymax - domain.ymin;
+  const bool alongX = width >= height;
+  const double side = alongX ? height : width, length = alongX ? width : height;
+  if (!(side > 0.0))
+    return;
+  const double pieces = std::max(1.0, std::ceil(length / side - 1e-9));
+  const double piece = length / pieces;
+  auto cell = [&](double t) {
+    return static_cast<std::uint32_t>(std::clamp(std::floor(t * cells), 0.0, cells - 1.0));
+  };
+  std::vector<std::pair<std::uint64_t, int>> keys(points.size());
+  for (std::size_t i = 0; i < points.size(); ++i) {
+    const double along = (alongX ? points[i].x - domain.xmin : points[i].y - domain.ymin) / piece;
+    const double across = (alongX ? points[i].y - domain.ymin : points[i].x - domain.xmin) / side;
+    const double which = std::clamp(std::floor(along), 0.0, pieces - 1.0);
+    const std::uint64_t index = hilbertIndex(cell(along - which), cell(across), order);
+    keys[i] = {(static_cast<std::uint64_t>(which) << (2 * order)) | index, static_cast<int>(i)};
+  }
+  std::sort(keys.begin(), keys.end());
+  std::vector<Point2> sorted(points.size());
+  for (std::size_t i = 0; i < keys.size(); ++i)
+    sorted[i] = points[static_cast<std::size_t>(keys[i].second)];
+  points = std::move(sorted);
 }
 
 } // namespace
@@ -67,6 +123,7 @@ std::vector<Point2> randomNuclei(const Box& domain, double cellSize, double minD
     throw std::runtime_error("random sequential addition placed only " +
                              std::to_string(nuclei.size()) + " of " + std::to_string(target) +
                              " nuclei at the minimum distance; lower it");
+  sortAlongHilbertCurve(nuclei, domain);
   return nuclei;
 }
 

@@ -34,7 +34,7 @@
   </ParameterList>
   <ParameterList name="Initial Conditions">
     <ParameterList name="spin">
-      <Parameter name="Node IDs" type="Array(int)" value="{1}"/>
+      <Parameter name="Node IDs" type="Array(int)" value="{115}"/>
       <Parameter name="Velocity" type="Array(double)" value="{0.0, 5.0, 0.0}"/>
     </ParameterList>
   </ParameterList>

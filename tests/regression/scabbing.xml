@@ -58,6 +58,7 @@
   <ParameterList name="Output">
     <Parameter name="Directory" type="string" value="results/scabbing"/>
     <Parameter name="Interval" type="int" value="125"/>
-    <Parameter name="Tracked Nodes" type="Array(int)" value="{0}"/>
+    <!-- the cell at the middle of the bottom face, under the impact: it scabs off -->
+    <Parameter name="Tracked Points" type="Array(double)" value="{0.2, 0.0}"/>
   </ParameterList>
 </ParameterList>

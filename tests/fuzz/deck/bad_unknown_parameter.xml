@@ -22,7 +22,7 @@
   </ParameterList>
   <ParameterList name="Loads">
     <ParameterList name="pull">
-      <Parameter name="Node IDs" type="Array(int)" value="{5, 6}"/>
+      <Parameter name="Node IDs" type="Array(int)" value="{28, 131}"/>
       <Parameter name="Total Force" type="Array(double)" value="{1.0e3, 0.0, 0.0}"/>
       <ParameterList name="Time Function">
         <Parameter name="Type" type="string" value="Table"/>
@@ -33,7 +33,7 @@
   </ParameterList>
   <ParameterList name="Initial Conditions">
     <ParameterList name="spin">
-      <Parameter name="Node IDs" type="Array(int)" value="{1}"/>
+      <Parameter name="Node IDs" type="Array(int)" value="{115}"/>
       <Parameter name="Velocity" type="Array(double)" value="{0.0, 5.0, 0.0}"/>
     </ParameterList>
   </ParameterList>
@@ -45,6 +45,6 @@
   <ParameterList name="Output">
     <Parameter name="Directory" type="string" value="results/cli"/>
     <Parameter name="Interval" type="int" value="10"/>
-    <Parameter name="Tracked Nodes" type="Array(int)" value="{1, 12}"/>
+    <Parameter name="Tracked Nodes" type="Array(int)" value="{115, 184}"/>
   </ParameterList>
 </ParameterList>
