@@ -30,6 +30,8 @@ inline void runOnAllRanks(int argc, char** argv) {
   benchmark::Initialize(&count, arguments.data());
   benchmark::AddCustomContext("mpi_ranks", std::to_string(size));
   benchmark::AddCustomContext("kokkos_backend", Kokkos::DefaultExecutionSpace::name());
+  benchmark::AddCustomContext("kokkos_threads_per_rank",
+                              std::to_string(Kokkos::DefaultExecutionSpace().concurrency()));
   if (rank == 0) {
     benchmark::RunSpecifiedBenchmarks();
   } else {

@@ -1,5 +1,7 @@
 #include "fracsim/io/run_times.hpp"
 
+#include <Kokkos_Core.hpp>
+
 #include <cstdio>
 #include <ostream>
 
@@ -59,6 +61,14 @@ void RunTimes::report(std::ostream& log, MPI_Comm comm, long links, long steps) 
     m /= ranks;
   const double total = mean[PartCount];
   char line[160];
+  // What ran the kernels, for whoever compares throughputs (Tpetra's default node runs on
+  // Kokkos' default execution space).
+  const int threads = Kokkos::DefaultExecutionSpace().concurrency();
+  std::snprintf(line, sizeof line,
+                "fracsim: Kokkos backend %s, %d thread%s per rank, %d MPI rank%s\n",
+                Kokkos::DefaultExecutionSpace::name(), threads, threads > 1 ? "s" : "", ranks,
+                ranks > 1 ? "s" : "");
+  log << line;
   std::snprintf(line, sizeof line, "fracsim: wall time %.3g s", total);
   log << line << (ranks > 1 ? " (mean of the ranks)" : "") << ":";
   for (int p = 0; p < PartCount; ++p) {

@@ -32,8 +32,9 @@ public:
   /// The name of `part` in the summary.
   static const char* name(Part part);
 
-  /// Prints, on `log` of rank 0, the split averaged over the ranks of `comm` and the throughput
-  /// of `links` links over `steps` time steps, per rank (collective).
+  /// Prints, on `log` of rank 0, the Kokkos backend, its threads and the ranks, the split
+  /// averaged over the ranks of `comm` and the throughput of `links` links over `steps` time
+  /// steps, per rank (collective).
   void report(std::ostream& log, MPI_Comm comm, long links, long steps) const;
 
 private:
