@@ -1,8 +1,17 @@
 #include "fracsim/geometry/lattice.hpp"
+#include "fracsim/physics/link_section_formulas.hpp"
 
 #include <cmath>
 
 namespace fracsim {
+
+double Lattice::linkArea(int k) const {
+  return sectionArea(facetLength[k], thickness);
+}
+
+double Lattice::linkSecondMoment(int k) const {
+  return sectionSecondMoment(facetLength[k], thickness);
+}
 
 double polygonArea(const Point2* v, int n) {
   double twiceArea = 0.0;

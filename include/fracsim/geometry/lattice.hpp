@@ -72,12 +72,9 @@ struct Lattice {
     return std::atan2(p2.y - p1.y, p2.x - p1.x);
   }
   /// Section A = h t of link k [m^2].
-  double linkArea(int k) const { return facetLength[k] * thickness; }
+  double linkArea(int k) const;
   /// Second moment I = t h^3 / 12 of link k [m^4].
-  double linkSecondMoment(int k) const {
-    const double h = facetLength[k];
-    return thickness * h * h * h / 12.0;
-  }
+  double linkSecondMoment(int k) const;
 
   /// Whether cells carry polygons (Voronoi and Regular geometry do, File geometry does not).
   bool hasPolygons() const { return !polygonOffset.empty(); }

@@ -11,6 +11,7 @@
 #include "fracsim/geometry/lattice.hpp"
 #include "fracsim/parallel/tpetra_types.hpp"
 #include "fracsim/physics/contact.hpp"
+#include "fracsim/physics/link_section_formulas.hpp"
 #include "fracsim/physics/material.hpp"
 #include "fracsim/physics/reissner_link.hpp"
 
@@ -55,7 +56,7 @@ struct LinkGeometry {
 };
 
 /// The sections of the local links as the physics takes them, made from their stored geometry
-/// when a kernel asks, by the same expressions as the lattice's (so bit for bit its values).
+/// when a kernel asks, by the lattice's own section formulas (so bit for bit its values).
 struct LinkSections {
   Kokkos::View<const LinkGeometry*, DeviceType> geometry;
   double youngsModulus = 0.0; ///< E [Pa]
@@ -65,8 +66,8 @@ struct LinkSections {
   /// The section of local link k.
   KOKKOS_INLINE_FUNCTION LinkSection operator()(int k) const {
     const LinkGeometry g = geometry(k);
-    const double area = g.facet * thickness;
-    const double secondMoment = thickness * g.facet * g.facet * g.facet / 12.0;
+    const double area = sectionArea(g.facet, thickness);
+    const double secondMoment = sectionSecondMoment(g.facet, thickness);
     return {g.length,
             g.axisX,
             g.axisY,
