@@ -158,8 +158,7 @@ OwnedConditions::OwnedConditions(const Conditions& conditions, const std::vector
   std::sort(loadedRows_.begin(), loadedRows_.end());
   loadedRows_.erase(std::unique(loadedRows_.begin(), loadedRows_.end()), loadedRows_.end());
   for (LoadTerm& term : loadTerms_)
-    term.slot = static_cast<int>(
-        std::lower_bound(loadedRows_.begin(), loadedRows_.end(), term.row) - loadedRows_.begin());
+    term.slot = loadedSlot(term.row);
   std::vector<PrescribedTerm> rowTerm(3 * ownedNodes.size(), PrescribedTerm{-1, 0.0});
   const auto& dirichlet = conditions.dirichlet;
   for (std::size_t k = 0; k < dirichlet.size(); ++k)
@@ -187,6 +186,11 @@ void OwnedConditions::addExternalForces(double t, double* forces) const {
   const std::vector<double> share = loadShares(t);
   for (const LoadTerm& term : loadTerms_)
     forces[term.row] += share[term.load] * term.factor;
+}
+
+int OwnedConditions::loadedSlot(int row) const {
+  const auto it = std::lower_bound(loadedRows_.begin(), loadedRows_.end(), row);
+  return it != loadedRows_.end() && *it == row ? static_cast<int>(it - loadedRows_.begin()) : -1;
 }
 
 void OwnedConditions::loadedRowForces(double t, std::vector<double>& forces) const {

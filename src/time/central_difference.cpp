@@ -17,7 +17,6 @@
 #include "fracsim/time/dynamic_state.hpp"
 #include "fracsim/time/fracture_state.hpp"
 
-#include <algorithm>
 #include <array>
 #include <cmath>
 #include <memory>
@@ -73,11 +72,6 @@ struct RowLoads {
   void advance() {
     std::swap(now, next);
     std::swap(nowDevice, nextDevice);
-  }
-  /// Place of owned row `row` in `rows`, or -1.
-  int slotOf(int row) const {
-    const auto it = std::lower_bound(rows.begin(), rows.end(), row);
-    return it != rows.end() && *it == row ? static_cast<int>(it - rows.begin()) : -1;
   }
 
 private:
@@ -217,7 +211,7 @@ public:
         constrainedHalf(numConstrained);
     std::vector<int> constrainedLoadSlot(numConstrained);
     for (std::size_t i = 0; i < numConstrained; ++i)
-      constrainedLoadSlot[i] = loads.slotOf(s.constrainedRows[i]);
+      constrainedLoadSlot[i] = s.loadedSlot(s.constrainedRows[i]);
 
     s.energy.stored = c.system.internalForce(s.d, internal);
     c.system.commitContact();

@@ -70,6 +70,8 @@ public:
   void addExternalForces(double t, double* forces) const;
   /// The owned rows a load acts on, ascending: every other row's external force is 0.
   const std::vector<int>& loadedRows() const { return loadedRows_; }
+  /// The place of owned row `row` in loadedRows(), or -1 when no load acts on it.
+  int loadedSlot(int row) const;
   /// The external forces at time t of loadedRows(), in that order, summed as addExternalForces
   /// sums them (so bit for bit its values).
   void loadedRowForces(double t, std::vector<double>& forces) const;

@@ -49,6 +49,8 @@ public:
   void externalForce(double t, Vector& force) const;
   /// The owned rows loads act on, ascending: every other row's external force is 0.
   const std::vector<int>& loadedRows() const { return ownedConditions_.loadedRows(); }
+  /// The place of owned row `row` in loadedRows(), or -1.
+  int loadedSlot(int row) const { return ownedConditions_.loadedSlot(row); }
   /// The external forces at time t of loadedRows(), in that order (externalForce's values).
   void loadedRowForces(double t, std::vector<double>& forces) const {
     ownedConditions_.loadedRowForces(t, forces);
