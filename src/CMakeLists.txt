@@ -13,7 +13,6 @@ add_library(fracsim_core SHARED
   geometry/voronoi_source.cpp
   io/field_writer.cpp
   io/histories.cpp
-  io/input_deck.cpp
   io/output_directory.cpp
   io/checkpoint.cpp
   io/crack_picture.cpp
@@ -22,6 +21,8 @@ add_library(fracsim_core SHARED
   io/parameters.cpp
   io/run_output.cpp
   io/run_times.cpp
+  model/input_deck.cpp
+  model/model.cpp
   loads/conditions.cpp
   loads/region.cpp
   loads/time_function.cpp
@@ -33,16 +34,18 @@ add_library(fracsim_core SHARED
   physics/material.cpp
   physics/polygon_contact.cpp
   solvers/nonlinear_solver.cpp
+  solvers/solver_settings.cpp
   solvers/static_problem.cpp
   time/central_difference.cpp
-  time/dynamic_state.cpp
+  time/dynamics.cpp
   time/energy_decaying.cpp
   time/fracture_state.cpp
   time/hht_alpha.cpp
-  time/integrator_parameters.cpp
   time/newmark.cpp
   time/newmark_family.cpp
-  time/static_integrator.cpp
+  time/static_stepper.cpp
+  time/time_loop.cpp
+  time/time_settings.cpp
 )
 target_include_directories(fracsim_core PUBLIC ${PROJECT_SOURCE_DIR}/include)
 target_link_libraries(fracsim_core

@@ -2,8 +2,9 @@
 // inconsistent decks fail, and a failed run leaves the output directory as it was.
 
 #include "fracsim/app/simulation.hpp"
+#include "fracsim/model/model.hpp"
 #include "fracsim/input_error.hpp"
-#include "fracsim/io/input_deck.hpp"
+#include "fracsim/model/input_deck.hpp"
 #include "fracsim/io/parameters.hpp"
 #include "fracsim/loads/time_function.hpp"
 

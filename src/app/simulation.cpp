@@ -2,22 +2,21 @@
 
 #include "fracsim/app/failure.hpp"
 #include "fracsim/app/interruption.hpp"
-#include "fracsim/geometry/geometry_source.hpp"
 #include "fracsim/input_error.hpp"
 #include "fracsim/io/checkpoint.hpp"
 #include "fracsim/io/field_writer.hpp"
 #include "fracsim/io/histories.hpp"
-#include "fracsim/io/input_deck.hpp"
 #include "fracsim/io/output_directory.hpp"
 #include "fracsim/io/parameters.hpp"
+#include "fracsim/model/input_deck.hpp"
+#include "fracsim/model/model.hpp"
 #include "fracsim/io/progress.hpp"
 #include "fracsim/io/run_output.hpp"
 #include "fracsim/io/run_times.hpp"
 #include "fracsim/parallel/link_system.hpp"
 #include "fracsim/parallel/partition.hpp"
-#include "fracsim/registry.hpp"
 #include "fracsim/time/fracture_state.hpp"
-#include "fracsim/time/integrator.hpp"
+#include "fracsim/time/time_loop.hpp"
 
 #include <Teuchos_DefaultMpiComm.hpp>
 
@@ -32,53 +31,7 @@
 
 namespace fracsim {
 
-Model setUpModel(Teuchos::ParameterList deck, const std::string& deckDirectory) {
-  validateDeck(deck);
-  Model model;
-  model.material = readMaterial(deck.sublist("Material"));
-  model.fracture = readFractureParameters(deck.sublist("Fracture"));
-  model.contact = readContactParameters(deck.sublist("Contact"));
-  model.lattice = buildLattice(deck.sublist("Geometry"), kDeckRoot + "/Geometry",
-                               model.material.density, deckDirectory);
-  model.conditions = readConditions(deck, model.lattice, kDeckRoot);
-  model.time = readTimeSettings(deck.sublist("Time Integrator"), kDeckRoot + "/Time Integrator");
-  model.output = readOutputSettings(deck.sublist("Output"), model.lattice, kDeckRoot + "/Output");
-  model.deck = std::move(deck);
-  model.deck.setName(kDeckRoot);
-  return model;
-}
-
 namespace {
-
-/// The velocities of the initial conditions (later conditions override earlier ones) on the
-/// owned nodes, 3 per node.
-std::vector<double> initialVelocity(const Model& model, const std::vector<int>& ownedNodes) {
-  std::vector<double> velocity(3 * ownedNodes.size(), 0.0);
-  for (const auto& initial : model.conditions.initialVelocities)
-    for (std::size_t i = 0; i < ownedNodes.size(); ++i)
-      if (std::binary_search(initial.nodes.begin(), initial.nodes.end(), ownedNodes[i]))
-        for (int d = 0; d < 3; ++d)
-          velocity[3 * i + d] = initial.velocity[d];
-  return velocity;
-}
-
-/// Writes the state at t = 0 for a scheme that is not implemented yet.
-void writeInitialState(const Model& model, RunOutput& output, const std::vector<int>& ownedNodes,
-                       MPI_Comm comm) {
-  const auto velocity = initialVelocity(model, ownedNodes);
-  const std::vector<double> displacement(3 * ownedNodes.size(), 0.0);
-  StepState state;
-  state.displacement = displacement.data();
-  state.velocity = velocity.data();
-  for (std::size_t i = 0; i < ownedNodes.size(); ++i) {
-    const double* v = &velocity[3 * i];
-    const int c = ownedNodes[i];
-    state.energy.kinetic += 0.5 * (model.lattice.mass[c] * (v[0] * v[0] + v[1] * v[1]) +
-                                   model.lattice.rotaryInertia[c] * v[2] * v[2]);
-  }
-  MPI_Allreduce(MPI_IN_PLACE, &state.energy.kinetic, 1, MPI_DOUBLE, MPI_SUM, comm);
-  output.write(state);
-}
 
 int rankOf(MPI_Comm comm) {
   int rank = 0;
@@ -95,24 +48,25 @@ int runDeck(const std::string& deckPath, MPI_Comm comm, std::ostream& log,
   times.start(RunTimes::SetUp);
   const auto deck = readDeckFile(deckPath);
   const std::string deckDirectory = std::filesystem::path(deckPath).parent_path().string();
-  const Model model = setUpModel(*deck, deckDirectory.empty() ? "." : deckDirectory);
+  Model model = setUpModel(*deck, deckDirectory.empty() ? "." : deckDirectory);
   const double setUpSeconds = times.elapsed();
   if (root)
     log << "fracsim: " << deckPath << ": " << model.lattice.numNodes() << " cells, "
         << model.lattice.numLinks() << " links ("
-        << model.deck.sublist("Geometry").get<std::string>("Type") << " geometry, built in "
+        << model.geometryType << " geometry, built in "
         << setUpSeconds << " s)\n";
 
   // Every dynamic scheme writes checkpoints; a restart must fit the deck's scheme and lattice.
-  const bool dynamicScheme = model.time.type != "Static";
-  if (model.output.checkpointInterval > 0 && !dynamicScheme)
-    throw InputError(kDeckRoot + "/Output/Checkpoint Interval: the Static scheme writes no "
-                                 "checkpoints (its load steps are written whole)");
+  Stepper& stepper = *model.stepper;
+  const bool restartable = stepper.traits().restartable;
+  if (model.output.checkpointInterval > 0 && !restartable)
+    throw InputError(kDeckRoot + "/Output/Checkpoint Interval: the " + model.time.type +
+                     " scheme writes no checkpoints (its load steps are written whole)");
   std::unique_ptr<Checkpoint> restart;
   if (!restartPath.empty()) {
-    if (!dynamicScheme)
-      throw InputError("--restart: Static runs do not restart; the deck's Time Integrator/Type "
-                       "is Static");
+    if (!restartable)
+      throw InputError("--restart: " + model.time.type + " runs do not restart; the deck's Time "
+                       "Integrator/Type is " + model.time.type);
     restart = std::make_unique<Checkpoint>(readCheckpoint(restartPath));
     if (restart->numNodes != model.lattice.numNodes() ||
         restart->numLinks != model.lattice.numLinks())
@@ -132,12 +86,12 @@ int runDeck(const std::string& deckPath, MPI_Comm comm, std::ostream& log,
   LinkSystem system(model.lattice, model.material, owner, teuchosComm);
   system.setRunTimes(&times);
   system.enableContact(model.contact, model.fracture.enabled);
-  const auto integrator = Registry<Integrator>::instance().create(model.time.type);
 
   OutputDirectory directory(model.output.directory, kDeckRoot + "/Output/Directory", comm);
   if (root)
     writeDeckFile(model.deck, directory.file("deck.xml"));
-  RunOutput output(model, directory, system.ownedNodes(), system.ownedLinks(), comm);
+  RunOutput output(model.lattice, model.output, directory, system.ownedNodes(),
+                   system.ownedLinks(), comm);
   output.setRunTimes(&times);
   if (restart) {
     const std::string previous = std::filesystem::path(restartPath).parent_path().string();
@@ -150,22 +104,12 @@ int runDeck(const std::string& deckPath, MPI_Comm comm, std::ostream& log,
       std::filesystem::copy_file(restartPath, output.path("checkpoint.h5"),
                                  std::filesystem::copy_options::overwrite_existing);
   }
-  if (!integrator) {
-    writeInitialState(model, output, system.ownedNodes(), comm);
-    const std::vector<char> intact(static_cast<std::size_t>(model.lattice.numLinks()), 0);
-    output.finish(intact, std::vector<double>(intact.size(), 0.0));
-    directory.commit();
-    if (root)
-      log << "fracsim: wrote the lattice and the state at t = 0 to " << directory.directory()
-          << "/\nfracsim: the " << model.time.type
-          << " scheme is not implemented yet, so no time step was taken\n";
-    return 0;
-  }
-  FractureState fracture(model, system);
+  FractureState fracture(model.fracture, model.lattice, system);
   Progress progress(root ? progressStream : nullptr, inPlace);
-  IntegratorContext context{model, system, output, fracture, log, progress, restart.get()};
+  RunContext run{model.time, model.lattice, model.conditions, model.output, system,
+                 output,     fracture,      log,              progress,     restart.get()};
   times.stop();
-  integrator->run(context);
+  TimeLoop(run, stepper).run();
   output.finish(fracture.broken(), fracture.breakTime());
   if (root && fracture.enabled())
     log << "fracsim: " << std::count(fracture.broken().begin(), fracture.broken().end(), 1)

@@ -1,6 +1,7 @@
 #include "fracsim/io/run_output.hpp"
 
-#include "fracsim/app/simulation.hpp"
+#include "fracsim/geometry/lattice.hpp"
+#include "fracsim/io/output_settings.hpp"
 #include "fracsim/io/crack_picture.hpp"
 #include "fracsim/io/output_directory.hpp"
 #include "fracsim/io/run_times.hpp"
@@ -26,7 +27,8 @@ std::vector<int> positions(const std::vector<int>& nodes, int numNodes) {
 } // namespace
 
 struct RunOutput::Impl {
-  const Model& model;
+  const Lattice& lattice;
+  const OutputSettings& settings;
   RunTimes* times = nullptr;
   MPI_Comm comm;
   int rank = 0;
@@ -42,21 +44,21 @@ struct RunOutput::Impl {
   const OutputDirectory& outputDirectory;
   std::size_t nextSnapshot = 0; ///< the first Snapshot Time not drawn yet
 
-  Impl(const Model& m, const OutputDirectory& directory, const std::vector<int>& nodes,
-       const std::vector<int>& links, MPI_Comm c, int r)
-      : model(m), comm(c), rank(r), ownedNodes(nodes), ownedLinks(links),
-        ownedPosition(positions(nodes, m.lattice.numNodes())),
-        degree(static_cast<std::size_t>(m.lattice.numNodes()), 0),
-        fields(c, directory.file("fields.h5"), directory.file("fields.xdmf"), m.lattice, nodes,
+  Impl(const Lattice& l, const OutputSettings& o, const OutputDirectory& directory,
+       const std::vector<int>& nodes, const std::vector<int>& links, MPI_Comm c, int r)
+      : lattice(l), settings(o), comm(c), rank(r), ownedNodes(nodes), ownedLinks(links),
+        ownedPosition(positions(nodes, l.numNodes())),
+        degree(static_cast<std::size_t>(l.numNodes()), 0),
+        fields(c, directory.file("fields.h5"), directory.file("fields.xdmf"), l, nodes,
                links),
         energy(directory.file("energy.csv"), r == 0),
         tracked(directory.file("tracked.csv"), r == 0), linksPath(directory.file("links.csv")),
         outputDirectory(directory) {
-    for (int k = 0; k < m.lattice.numLinks(); ++k) {
-      ++degree[m.lattice.linkNode1[k]];
-      ++degree[m.lattice.linkNode2[k]];
+    for (int k = 0; k < l.numLinks(); ++k) {
+      ++degree[l.linkNode1[k]];
+      ++degree[l.linkNode2[k]];
     }
-    if (!m.output.forceDisplacementNodes.empty())
+    if (!o.forceDisplacementNodes.empty())
       forceDisplacement = std::make_unique<CsvFile>(directory.file("force_displacement.csv"),
                                                     "time,u,v,psi,fx,fy,moment", r == 0);
   }
@@ -113,12 +115,12 @@ std::string continuedGrids(const std::string& xdmf, double until, double period,
 
 } // namespace
 
-RunOutput::RunOutput(const Model& model, const OutputDirectory& directory,
-                     const std::vector<int>& ownedNodes, const std::vector<int>& ownedLinks,
-                     MPI_Comm comm) {
+RunOutput::RunOutput(const Lattice& lattice, const OutputSettings& settings,
+                     const OutputDirectory& directory, const std::vector<int>& ownedNodes,
+                     const std::vector<int>& ownedLinks, MPI_Comm comm) {
   int rank = 0;
   MPI_Comm_rank(comm, &rank);
-  impl_ = std::make_unique<Impl>(model, directory, ownedNodes, ownedLinks, comm, rank);
+  impl_ = std::make_unique<Impl>(lattice, settings, directory, ownedNodes, ownedLinks, comm, rank);
 }
 
 RunOutput::~RunOutput() = default;
@@ -137,7 +139,7 @@ void RunOutput::continueFrom(const std::string& previous, int untilStep, double 
   if (s.forceDisplacement)
     s.forceDisplacement->copyRows((from / "force_displacement.csv").string(), until, fieldPeriod);
   // The pictures the previous run drew before the restart time are the restarted run's too.
-  const auto& snapshots = s.model.output.snapshotTimes;
+  const auto& snapshots = s.settings.snapshotTimes;
   while (s.nextSnapshot < snapshots.size() && snapshots[s.nextSnapshot] <= until) {
     char name[64];
     std::snprintf(name, sizeof name, "cracks_%gus.png", snapshots[s.nextSnapshot] * 1e6);
@@ -181,7 +183,7 @@ void RunOutput::write(const StepState& state) {
   Impl& s = *impl_;
   TimedScope timed(s.times, RunTimes::Output);
   if (state.tracked) {
-    const auto& trackedNodes = s.model.output.trackedNodes;
+    const auto& trackedNodes = s.settings.trackedNodes;
     const auto values = s.collect(state.displacement, trackedNodes, true);
     for (std::size_t t = 0; t < trackedNodes.size(); ++t)
       s.tracked.write(state.time, trackedNodes[t], values[3 * t], values[3 * t + 1],
@@ -189,7 +191,7 @@ void RunOutput::write(const StepState& state) {
   }
   if (!state.fields)
     return;
-  const Lattice& lattice = s.model.lattice;
+  const Lattice& lattice = s.lattice;
   const std::size_t n = s.ownedNodes.size();
   FieldStep step;
   step.time = state.time;
@@ -216,7 +218,7 @@ void RunOutput::write(const StepState& state) {
 
   // Crack pictures at the first output step at or after each Snapshot Time (lattices with
   // polygons only); rank 0 draws the whole lattice.
-  const auto& snapshots = s.model.output.snapshotTimes;
+  const auto& snapshots = s.settings.snapshotTimes;
   if (s.nextSnapshot < snapshots.size() && state.time >= snapshots[s.nextSnapshot] * (1.0 - 1e-9) &&
       lattice.hasPolygons()) {
     std::vector<int> all(static_cast<std::size_t>(lattice.numNodes()));
@@ -232,7 +234,7 @@ void RunOutput::write(const StepState& state) {
         picture.displacement = &displacement;
         picture.linkBroken = state.linkBroken ? state.linkBroken : &intact;
         picture.time = state.time;
-        picture.magnification = s.model.output.pictureMagnification;
+        picture.magnification = s.settings.pictureMagnification;
         char name[64];
         std::snprintf(name, sizeof name, "cracks_%gus.png", snapshots[s.nextSnapshot] * 1e6);
         writeCrackPicture(picture, s.outputDirectory.file(name));
@@ -242,7 +244,7 @@ void RunOutput::write(const StepState& state) {
   }
 
   if (s.forceDisplacement) {
-    const auto& nodes = s.model.output.forceDisplacementNodes;
+    const auto& nodes = s.settings.forceDisplacementNodes;
     const auto displacement = s.collect(state.displacement, nodes, false);
     const auto force = s.collect(state.internalForce, nodes, false);
     const double count = static_cast<double>(nodes.size());
@@ -256,7 +258,7 @@ void RunOutput::finish(const std::vector<char>& broken, const std::vector<double
   if (impl_->rank != 0)
     return;
   std::vector<int> flags(broken.begin(), broken.end());
-  writeLinkStates(impl_->linksPath, impl_->model.lattice, flags, breakTime);
+  writeLinkStates(impl_->linksPath, impl_->lattice, flags, breakTime);
 }
 
 } // namespace fracsim

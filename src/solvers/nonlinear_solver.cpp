@@ -6,7 +6,6 @@
 #include "fracsim/input_error.hpp"
 #include "fracsim/io/parameters.hpp"
 #include "fracsim/io/run_times.hpp"
-#include "fracsim/time/integrator.hpp"
 
 #include <NOX_Observer.hpp>
 #include <NOX_Solver_Factory.H>
@@ -30,25 +29,6 @@
 #include <iostream>
 
 namespace fracsim {
-
-void declareNewtonParameters(Teuchos::ParameterList& list) {
-  declareDouble(list, "Nonlinear Relative Tolerance", 1e-10,
-                "Newton converges when ||r|| <= this * ||r0|| (two-norm of the residual)",
-                positive());
-  declareDouble(list, "Nonlinear Absolute Tolerance", 1e-8, "... or when ||r|| <= this [N]",
-                positive());
-  declareDouble(list, "Nonlinear Update Tolerance", 1e-10,
-                "... or when ||dx|| <= this * ||x|| (two-norms over all dofs)", positive());
-  declareInt(list, "Maximum Nonlinear Iterations", 25,
-             "Newton iterations before a step is declared failed", closed(1, 1000));
-}
-
-NewtonSettings readNewtonSettings(const Teuchos::ParameterList& list) {
-  return {list.get<double>("Nonlinear Relative Tolerance"),
-          list.get<double>("Nonlinear Absolute Tolerance"),
-          list.get<double>("Nonlinear Update Tolerance"),
-          list.get<int>("Maximum Nonlinear Iterations")};
-}
 
 namespace {
 
@@ -302,14 +282,10 @@ NonlinearSolver::NonlinearSolver(LinkSystem& system, const Teuchos::ParameterLis
   s.noxParameters.setParametersNotAlreadySet(defaults);
 }
 
-NonlinearSolver::NonlinearSolver(LinkSystem& system, const Teuchos::ParameterList& timeIntegrator,
-                                 const std::vector<char>& constrained)
-    : NonlinearSolver(system, timeIntegrator.sublist("Nonlinear Solver"),
-                      timeIntegrator.sublist("Linear Solver"), readNewtonSettings(timeIntegrator),
-                      "fracsim/Time Integrator",
-                      timeIntegrator.get<std::string>("Type") == "Static"
-                          ? Jacobian::Stiffness
-                          : Jacobian::MassDominated) {
+NonlinearSolver::NonlinearSolver(LinkSystem& system, const SolverSettings& settings,
+                                 Jacobian jacobian, const std::vector<char>& constrained)
+    : NonlinearSolver(system, settings.nonlinear, settings.linear, settings.newton,
+                      "fracsim/Time Integrator", jacobian) {
   setConstrainedDofs(constrained);
 }
 

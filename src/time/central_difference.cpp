@@ -1,4 +1,5 @@
-// Time Integrator/Type = Central Difference: the explicit leapfrog of MODEL.md section 5 with the
+// Time Integrator/Type = Central Difference: the explicit leapfrog (docs/model.md, Time
+// integration) with the
 // lumped mass (m, m, J):
 //   v_{n+1/2} = v_{n-1/2} + dt M^-1 (F_ext(t_n) - F_int(d_n) - C v_{n-1/2}),
 //   d_{n+1} = d_n + dt v_{n+1/2},
@@ -6,16 +7,15 @@
 // dofs follow their values; their velocity is the difference quotient. Outputs carry
 // v_n = (v_{n-1/2} + v_{n+1/2}) / 2, and the kinetic energy 1/2 v_{n-1/2}' M v_{n+1/2}.
 
-#include "fracsim/app/simulation.hpp"
 #include "fracsim/input_error.hpp"
 #include "fracsim/io/checkpoint.hpp"
 #include "fracsim/io/parameters.hpp"
-#include "fracsim/io/progress.hpp"
-#include "fracsim/io/run_output.hpp"
-#include "fracsim/io/run_times.hpp"
+#include "fracsim/parallel/link_system.hpp"
 #include "fracsim/registry.hpp"
-#include "fracsim/time/dynamic_state.hpp"
+#include "fracsim/time/dynamics.hpp"
 #include "fracsim/time/fracture_state.hpp"
+#include "fracsim/time/stepper.hpp"
+#include "fracsim/time/time_settings.hpp"
 
 #include <array>
 #include <cmath>
@@ -45,8 +45,8 @@ struct RowLoads {
   std::vector<double> now, next;       ///< F_ext(t_n), F_ext(t_{n+1}) at `rows`
   Values nowDevice, nextDevice;
 
-  RowLoads(const DynamicState& s, int numRows)
-      : rows(s.loadedRows()), slot("load slot", rows.empty() ? 0 : numRows),
+  RowLoads(const Dynamics& dynamics, int numRows)
+      : rows(dynamics.loadedRows()), slot("load slot", rows.empty() ? 0 : numRows),
         nowDevice("loads at t_n", rows.size()), nextDevice("loads at t_n+1", rows.size()) {
     if (rows.empty())
       return;
@@ -57,15 +57,15 @@ struct RowLoads {
     Kokkos::deep_copy(slot, host);
   }
   /// F_ext(t_n) at time t (the start, or a restart's value in `now`).
-  void setNow(const DynamicState& s, double t) {
-    s.loadedRowForces(t, now);
+  void setNow(const Dynamics& dynamics, double t) {
+    dynamics.loadedRowForces(t, now);
     copyToDevice(now, nowDevice);
   }
   /// Copies `now` (set by a restart) to the device.
   void copyNowToDevice() { copyToDevice(now, nowDevice); }
   /// F_ext(t_{n+1}) at time t.
-  void setNext(const DynamicState& s, double t) {
-    s.loadedRowForces(t, next);
+  void setNext(const Dynamics& dynamics, double t) {
+    dynamics.loadedRowForces(t, next);
     copyToDevice(next, nextDevice);
   }
   /// t_{n+1} becomes t_n.
@@ -153,7 +153,7 @@ template <bool WithMean> struct LeapfrogUpdate : LeapfrogSums {
 };
 
 /// The explicit central-difference scheme.
-class CentralDifference : public Integrator {
+class CentralDifference : public Stepper {
 public:
   Teuchos::ParameterList validParameters() const override {
     Teuchos::ParameterList list("Central Difference");
@@ -165,15 +165,26 @@ public:
     return list;
   }
 
-  void run(IntegratorContext& c) override {
-    DynamicState s(c);
-    const Model& model = c.model;
-    const bool root = c.system.comm()->getRank() == 0;
-    const double critical = s.criticalTimeStep();
-    const double fraction = model.deck.sublist("Time Integrator")
-                                .sublist("Central Difference")
-                                .get<double>("Time Step Fraction");
-    double dt = fraction > 0.0 ? fraction * critical : model.time.timeStep;
+  void readSettings(const Teuchos::ParameterList& timeIntegrator) override {
+    timeStep_ = timeIntegrator.get<double>("Time Step");
+    finalTime_ = timeIntegrator.get<double>("Final Time");
+    timeStepFraction_ = timeIntegrator.sublist("Central Difference").get<double>("Time Step Fraction");
+  }
+
+  StepperTraits traits() const override {
+    StepperTraits traits;
+    traits.name = "Central Difference";
+    traits.summary = "explicit";
+    traits.checksEnergyBalance = true;
+    return traits;
+  }
+
+  StepPlan initialize(RunContext& run, MotionState& state) override {
+    run_ = &run;
+    state_ = &state;
+    dynamics_ = std::make_unique<Dynamics>(run, state);
+    const double critical = dynamics_->criticalTimeStep();
+    double dt = timeStepFraction_ > 0.0 ? timeStepFraction_ * critical : timeStep_;
     if (dt > critical) {
       std::ostringstream message;
       message.precision(6);
@@ -183,211 +194,237 @@ public:
               << critical << " s or set Central Difference/Time Step Fraction";
       throw InputError(message.str());
     }
-    const int steps = DynamicState::stepsFor(model.time.finalTime, dt);
-    dt = model.time.finalTime / steps;
-    if (root)
-      c.log << "fracsim: central difference, " << steps << " steps of " << dt
-            << " s (critical step " << critical << " s)\n";
-    run(s, dt, steps);
+    const int steps = Dynamics::stepsFor(finalTime_, dt);
+    dt_ = finalTime_ / steps;
+    if (run.system.comm()->getRank() == 0)
+      run.log << "fracsim: central difference, " << steps << " steps of " << dt_
+              << " s (critical step " << critical << " s)\n";
+
+    // Every vector of the loop is allocated here, once, and no more than the step needs: the
+    // half-step velocity is updated in place (v_{n+1/2} between steps) in the state's
+    // acceleration (the leapfrog never needs it once it has v_{1/2}), the damping force exists
+    // only with damping, external forces and reactions only at the rows that have them, and a
+    // copy of v_{n+1/2} is made only in steps that break links (they update the velocity twice).
+    const auto& map = run.system.ownedMap();
+    if (dynamics_->damped())
+      damping_ = std::make_unique<Vector>(map);
+    loads_ = std::make_unique<RowLoads>(*dynamics_, static_cast<int>(map->getNodeNumElements()));
+    const auto& constrainedRows = dynamics_->constrainedRows();
+    reaction_.assign(constrainedRows.size(), 0.0);
+    constrainedHalf_.assign(constrainedRows.size(), 0.0);
+    constrainedLoadSlot_.resize(constrainedRows.size());
+    for (std::size_t i = 0; i < constrainedRows.size(); ++i)
+      constrainedLoadSlot_[i] = dynamics_->loadedSlot(constrainedRows[i]);
+    return {steps, dt_};
   }
 
-  /// Runs `steps` steps of dt from the state at t = 0 (exposed for the tests through the deck).
-  static void run(DynamicState& s, double dt, int steps) {
-    IntegratorContext& c = s.context;
-    const auto& map = c.system.ownedMap();
-    // Every vector of the loop is allocated here, once, and no more than the step needs: the
-    // half-step velocity is updated in place (v_{n+1/2} between steps) in s.a (the leapfrog
-    // never needs the acceleration once it has v_{1/2}), the damping force exists only with
-    // damping, external forces and reactions only at the rows that have them, and a copy of
-    // v_{n+1/2} is made only in steps that break links (they update the velocity twice).
-    const bool damped = s.damped();
-    Vector internal(map);
-    Vector& halfVelocity = s.a;
-    std::unique_ptr<Vector> damping = damped ? std::make_unique<Vector>(map) : nullptr;
-    std::unique_ptr<Vector> halfBeforeBreaks;
-    RowLoads loads(s, static_cast<int>(map->getNodeNumElements()));
-    const std::size_t numConstrained = s.constrainedRows.size();
-    std::vector<double> prescribedNext, prescribedAhead, reaction(numConstrained),
-        constrainedHalf(numConstrained);
-    std::vector<int> constrainedLoadSlot(numConstrained);
-    for (std::size_t i = 0; i < numConstrained; ++i)
-      constrainedLoadSlot[i] = s.loadedSlot(s.constrainedRows[i]);
+  void save(Checkpoint& checkpoint) const override {
+    const LinkSystem& system = run_->system;
+    checkpoint.halfVelocity = system.gatherGlobal(halfVelocity());
+    checkpoint.external = system.gatherGlobalRows(loads_->rows, loads_->now);
+    checkpoint.reaction = system.gatherGlobalRows(dynamics_->constrainedRows(), reaction_);
+  }
 
-    s.energy.stored = c.system.internalForce(s.d, internal);
-    c.system.commitContact();
-    loads.setNow(s, 0.0);
+  void restore(const Checkpoint& checkpoint) override {
+    const LinkSystem& system = run_->system;
+    system.scatterOwned(requiredState(checkpoint, checkpoint.halfVelocity, "half_velocity"),
+                        halfVelocity());
+    loads_->now = system.scatterOwnedRows(
+        requiredState(checkpoint, checkpoint.external, "external_force"), loads_->rows);
+    loads_->copyNowToDevice();
+    reaction_ = system.scatterOwnedRows(requiredState(checkpoint, checkpoint.reaction, "reaction"),
+                                        dynamics_->constrainedRows());
+  }
+
+  /// At t = 0 the half step v_{1/2} = v_0 + dt/2 a_0; a restart has v_{n+1/2} already.
+  void start(int first) override {
+    if (first > 0)
+      return;
+    MotionState& state = *state_;
+    Vector& internal = state.internalForce;
+    state.energy.stored = run_->system.internalForce(state.displacement, internal);
+    run_->system.commitContact();
+    loads_->setNow(*dynamics_, 0.0);
     // a_0 = M^-1 (F_ext - F_int - C v) at the free dofs.
-    s.a.update(-1.0, internal, 0.0);
+    Vector& acceleration = state.acceleration;
+    acceleration.update(-1.0, internal, 0.0);
     {
-      const auto av = s.a.getLocalViewHost(Tpetra::Access::ReadWrite);
+      const auto av = acceleration.getLocalViewHost(Tpetra::Access::ReadWrite);
       const auto fi = internal.getLocalViewHost(Tpetra::Access::ReadOnly);
-      for (std::size_t i = 0; i < loads.rows.size(); ++i)
-        av(loads.rows[i], 0) = loads.now[i] - fi(loads.rows[i], 0);
+      for (std::size_t i = 0; i < loads_->rows.size(); ++i)
+        av(loads_->rows[i], 0) = loads_->now[i] - fi(loads_->rows[i], 0);
     }
-    if (damped) {
-      s.dampingForce(s.v, *damping);
-      s.a.update(-1.0, *damping, 1.0);
+    if (damping_) {
+      dynamics_->dampingForce(state.velocity, *damping_);
+      acceleration.update(-1.0, *damping_, 1.0);
     }
-    s.a.elementWiseMultiply(1.0, s.inverseMass, s.a, 0.0);
+    acceleration.elementWiseMultiply(1.0, dynamics_->inverseMass(), acceleration, 0.0);
     { // v_{1/2} = v_0 + dt/2 a_0, over a_0
-      const auto half = halfVelocity.getLocalViewDevice(Tpetra::Access::ReadWrite);
-      const auto v0 = s.v.getLocalViewDevice(Tpetra::Access::ReadOnly);
-      const double halfStep = 0.5 * dt;
+      const auto half = halfVelocity().getLocalViewDevice(Tpetra::Access::ReadWrite);
+      const auto v0 = state.velocity.getLocalViewDevice(Tpetra::Access::ReadOnly);
+      const double halfStep = 0.5 * dt_;
       Kokkos::parallel_for(
           "leapfrog start", Kokkos::RangePolicy<ExecutionSpace>(0, half.extent(0)),
           KOKKOS_LAMBDA(const int row) { half(row, 0) = v0(row, 0) + halfStep * half(row, 0); });
     }
-    // A restart takes the state after its step instead (the histories up to it are copied).
-    int first = 0;
-    if (c.restart) {
-      const Checkpoint& k = *c.restart;
-      first = s.restoreShared(k, dt, steps);
-      c.system.scatterOwned(requiredState(k, k.halfVelocity, "half_velocity"), halfVelocity);
-      loads.now =
-          c.system.scatterOwnedRows(requiredState(k, k.external, "external_force"), loads.rows);
-      loads.copyNowToDevice();
-      reaction =
-          c.system.scatterOwnedRows(requiredState(k, k.reaction, "reaction"), s.constrainedRows);
-    } else {
-      s.initialEnergy = s.currentEnergy().held();
-      s.write(0, steps, 0.0, internal);
-    }
-    // The leapfrog's own state beside the shared one.
-    auto addState = [&](Checkpoint& k) {
-      k.halfVelocity = c.system.gatherGlobal(halfVelocity);
-      k.external = c.system.gatherGlobalRows(loads.rows, loads.now);
-      k.reaction = c.system.gatherGlobalRows(s.constrainedRows, reaction);
-    };
-
-    // v_{n+3/2} from v_{n+1/2} (in halfVelocity, in place) and the forces at t_{n+1}, all rows
-    // at once, and the mean velocity into s.v when `withMean`; returns this rank's sums of the
-    // step's energy terms (LeapfrogSums' indices; the support work is the caller's).
-    using Sums = std::array<double, 4>;
-    auto runPass = [&](auto& update) {
-      update.loadSlot = loads.slot;
-      update.external = loads.nowDevice;
-      update.nextExternal = loads.nextDevice;
-      update.loaded = !loads.rows.empty();
-      update.internal = internal.getLocalViewDevice(Tpetra::Access::ReadOnly);
-      if (damped)
-        update.damping = damping->getLocalViewDevice(Tpetra::Access::ReadOnly);
-      update.mass = s.mass.getLocalViewDevice(Tpetra::Access::ReadOnly);
-      update.inverseMass = s.inverseMass.getLocalViewDevice(Tpetra::Access::ReadOnly);
-      update.velocity = halfVelocity.getLocalViewDevice(Tpetra::Access::ReadWrite);
-      update.dt = dt;
-      update.damped = damped;
-      Sums local{};
-      Kokkos::parallel_reduce("leapfrog update",
-                              Kokkos::RangePolicy<ExecutionSpace>(
-                                  0, update.blocks(static_cast<int>(update.velocity.extent(0)))),
-                              update, local.data());
-      return local;
-    };
-    auto updateVelocity = [&](bool withMean) {
-      if (!withMean) {
-        LeapfrogUpdate<false> pass;
-        return runPass(pass);
-      }
-      LeapfrogUpdate<true> pass;
-      pass.mean = s.v.getLocalViewDevice(Tpetra::Access::OverwriteAll);
-      return runPass(pass);
-    };
-    // One reduction a step carries all the terms (collective).
-    auto overRanks = [&](const Sums& local) {
-      Sums global{};
-      MPI_Allreduce(local.data(), global.data(), static_cast<int>(local.size()), MPI_DOUBLE,
-                    MPI_SUM, c.system.mpiComm());
-      return global;
-    };
-
-    c.progress.start(steps, steps * dt);
-    for (int n = first; n < steps; ++n) {
-      const double next = (n + 1) * dt;
-      // Displacement update; prescribed dofs take their values, their velocity the quotient
-      // (kept for the supports' work, the update overwrites it).
-      s.prescribedRowValues(next, prescribedNext);
-      {
-        const auto dv = s.d.getLocalViewHost(Tpetra::Access::ReadWrite);
-        const auto hv = halfVelocity.getLocalViewHost(Tpetra::Access::ReadWrite);
-        for (std::size_t i = 0; i < s.constrainedRows.size(); ++i) {
-          const int row = s.constrainedRows[i];
-          hv(row, 0) = (prescribedNext[i] - dv(row, 0)) / dt;
-          constrainedHalf[i] = hv(row, 0);
-        }
-      }
-      s.d.update(dt, halfVelocity, 1.0);
-
-      // Forces at t_{n+1} (and the fracture criterion in the same pass), then the next half-step
-      // velocity.
-      int failing = 0;
-      s.energy.stored = c.fracture.enabled()
-                            ? c.system.internalForceCheckingFracture(s.d, internal, failing)
-                            : c.system.internalForce(s.d, internal);
-      loads.setNext(s, next);
-      if (damped)
-        s.dampingForce(halfVelocity, *damping);
-      const bool fieldStep = s.isFieldStep(n + 1, steps);
-      if (failing > 0) {
-        if (!halfBeforeBreaks)
-          halfBeforeBreaks = std::make_unique<Vector>(map);
-        halfBeforeBreaks->update(1.0, halfVelocity, 0.0);
-      }
-      auto sums = updateVelocity(fieldStep);
-      // Links that violate the criterion break at the end of the step (all of them). What they
-      // take with them is the drop of the leapfrog's energy 1/2 v_{n+1/2}' M v_{n+3/2} + W + W_c
-      // that removing them causes, which books the break exactly in the scheme's own energy:
-      // cells a compressed link pressed into each other now store contact energy W_c instead.
-      if (failing > 0 && c.fracture.breakFound(next, 0, false) > 0) {
-        const double before = 0.5 * overRanks(sums)[LeapfrogSums::kKinetic] + s.energy.stored +
-                              c.system.contactPotential();
-        s.energy.stored = c.system.internalForce(s.d, internal);
-        halfVelocity.update(1.0, *halfBeforeBreaks, 0.0);
-        sums = updateVelocity(fieldStep);
-        c.fracture.addEnergy(before - (0.5 * overRanks(sums)[LeapfrogSums::kKinetic] +
-                                       s.energy.stored + c.system.contactPotential()));
-      }
-      c.system.commitContact();
-
-      // Work of the supports on prescribed dofs: the reaction M a + F_int - F_ext there, with
-      // the acceleration of the prescribed motion, (p(t_{n+2}) - 2 p(t_{n+1}) + p(t_n)) / dt^2.
-      double& supportWork = sums[LeapfrogSums::kSupportWork];
-      if (!s.constrainedRows.empty()) {
-        s.prescribedRowValues(next + dt, prescribedAhead);
-        const auto m = s.mass.getLocalViewHost(Tpetra::Access::ReadOnly);
-        const auto dv = s.d.getLocalViewHost(Tpetra::Access::ReadOnly);
-        const auto fi = internal.getLocalViewHost(Tpetra::Access::ReadOnly);
-        for (std::size_t i = 0; i < numConstrained; ++i) {
-          const int row = s.constrainedRows[i];
-          const double velocityAhead = (prescribedAhead[i] - dv(row, 0)) / dt;
-          const double half = constrainedHalf[i]; // v_{n+1/2} there
-          const int slot = constrainedLoadSlot[i];
-          const double load = slot >= 0 ? loads.next[slot] : 0.0;
-          const double nextReaction = m(row, 0) * (velocityAhead - half) / dt + fi(row, 0) - load;
-          supportWork += (0.5 * reaction[i] + 0.5 * nextReaction) * (dt * half);
-          reaction[i] = nextReaction;
-        }
-      }
-      loads.advance();
-
-      // Energy terms over [t_n, t_{n+1}]: trapezoidal power of loads and supports, damping at
-      // mid-step, and the leapfrog's own kinetic energy, 1/2 v_{n-1/2}' M v_{n+1/2}: with it the
-      // energy of a linear lattice is conserved exactly (the mean velocity's is off by
-      // (omega dt / 2)^2). Every step has it: an instability shows first as energy from nowhere.
-      const Sums totals = overRanks(sums);
-      s.energy.externalWork += totals[LeapfrogSums::kExternalWork];
-      s.energy.damping += totals[LeapfrogSums::kDampingWork];
-      s.energy.externalWork += totals[LeapfrogSums::kSupportWork];
-      s.energy.kinetic = 0.5 * totals[LeapfrogSums::kKinetic];
-      s.write(n + 1, steps, next, internal);
-      s.stopIfUnstable("Central Difference", n + 1, steps, next, dt, internal);
-      s.checkpointOrStop(n + 1, steps, next, dt, internal, addState);
-      c.progress.step(n + 1, next);
-    }
-    c.progress.finish();
   }
+
+  bool takeStep(int step, double /*start*/, double /*length*/, bool fieldStep) override {
+    MotionState& state = *state_;
+    LinkSystem& system = run_->system;
+    const Dynamics& dynamics = *dynamics_;
+    const auto& constrainedRows = dynamics.constrainedRows();
+    Vector& internal = state.internalForce;
+    Vector& half = halfVelocity();
+    RowLoads& loads = *loads_;
+    const double dt = dt_;
+    const double next = step * dt;
+    // Displacement update; prescribed dofs take their values, their velocity the quotient
+    // (kept for the supports' work, the update overwrites it).
+    dynamics.prescribedRowValues(next, prescribedNext_);
+    {
+      const auto dv = state.displacement.getLocalViewHost(Tpetra::Access::ReadWrite);
+      const auto hv = half.getLocalViewHost(Tpetra::Access::ReadWrite);
+      for (std::size_t i = 0; i < constrainedRows.size(); ++i) {
+        const int row = constrainedRows[i];
+        hv(row, 0) = (prescribedNext_[i] - dv(row, 0)) / dt;
+        constrainedHalf_[i] = hv(row, 0);
+      }
+    }
+    state.displacement.update(dt, half, 1.0);
+
+    // Forces at t_{n+1} (and the fracture criterion in the same pass), then the next half-step
+    // velocity.
+    int failing = 0;
+    state.energy.stored =
+        run_->fracture.enabled()
+            ? system.internalForceCheckingFracture(state.displacement, internal, failing)
+            : system.internalForce(state.displacement, internal);
+    loads.setNext(dynamics, next);
+    if (damping_)
+      dynamics.dampingForce(half, *damping_);
+    const bool withMean = fieldStep; // the outputs' mean velocity, on their steps only
+    if (failing > 0) {
+      if (!halfBeforeBreaks_)
+        halfBeforeBreaks_ = std::make_unique<Vector>(system.ownedMap());
+      halfBeforeBreaks_->update(1.0, half, 0.0);
+    }
+    auto sums = updateVelocity(withMean);
+    // Links that violate the criterion break at the end of the step (all of them). What they
+    // take with them is the drop of the leapfrog's energy 1/2 v_{n+1/2}' M v_{n+3/2} + W + W_c
+    // that removing them causes, which books the break exactly in the scheme's own energy:
+    // cells a compressed link pressed into each other now store contact energy W_c instead.
+    if (failing > 0 && run_->fracture.breakFound(next, 0, false) > 0) {
+      const double before = 0.5 * overRanks(sums)[LeapfrogSums::kKinetic] + state.energy.stored +
+                            system.contactPotential();
+      state.energy.stored = system.internalForce(state.displacement, internal);
+      half.update(1.0, *halfBeforeBreaks_, 0.0);
+      sums = updateVelocity(withMean);
+      run_->fracture.addEnergy(before - (0.5 * overRanks(sums)[LeapfrogSums::kKinetic] +
+                                         state.energy.stored + system.contactPotential()));
+    }
+    system.commitContact();
+
+    // Work of the supports on prescribed dofs: the reaction M a + F_int - F_ext there, with
+    // the acceleration of the prescribed motion, (p(t_{n+2}) - 2 p(t_{n+1}) + p(t_n)) / dt^2.
+    double& supportWork = sums[LeapfrogSums::kSupportWork];
+    if (!constrainedRows.empty()) {
+      dynamics.prescribedRowValues(next + dt, prescribedAhead_);
+      const auto m = dynamics.mass().getLocalViewHost(Tpetra::Access::ReadOnly);
+      const auto dv = state.displacement.getLocalViewHost(Tpetra::Access::ReadOnly);
+      const auto fi = internal.getLocalViewHost(Tpetra::Access::ReadOnly);
+      for (std::size_t i = 0; i < constrainedRows.size(); ++i) {
+        const int row = constrainedRows[i];
+        const double velocityAhead = (prescribedAhead_[i] - dv(row, 0)) / dt;
+        const double halfThere = constrainedHalf_[i]; // v_{n+1/2} there
+        const int slot = constrainedLoadSlot_[i];
+        const double load = slot >= 0 ? loads.next[slot] : 0.0;
+        const double nextReaction =
+            m(row, 0) * (velocityAhead - halfThere) / dt + fi(row, 0) - load;
+        supportWork += (0.5 * reaction_[i] + 0.5 * nextReaction) * (dt * halfThere);
+        reaction_[i] = nextReaction;
+      }
+    }
+    loads.advance();
+
+    // Energy terms over [t_n, t_{n+1}]: trapezoidal power of loads and supports, damping at
+    // mid-step, and the leapfrog's own kinetic energy, 1/2 v_{n-1/2}' M v_{n+1/2}: with it the
+    // energy of a linear lattice is conserved exactly (the mean velocity's is off by
+    // (omega dt / 2)^2). Every step has it: an instability shows first as energy from nowhere.
+    const Sums totals = overRanks(sums);
+    state.energy.externalWork += totals[LeapfrogSums::kExternalWork];
+    state.energy.damping += totals[LeapfrogSums::kDampingWork];
+    state.energy.externalWork += totals[LeapfrogSums::kSupportWork];
+    state.energy.kinetic = 0.5 * totals[LeapfrogSums::kKinetic];
+    return true;
+  }
+
+  double stepTime(int step) const override { return step * dt_; }
+
+private:
+  using Sums = std::array<double, 4>;
+
+  /// v_{n+1/2} between steps: the state's acceleration holds it.
+  Vector& halfVelocity() const { return state_->acceleration; }
+
+  /// v_{n+3/2} from v_{n+1/2} (in place) and the forces at t_{n+1}, all rows at once, and the
+  /// mean velocity into the state's velocity when `withMean`; returns this rank's sums of the
+  /// step's energy terms (LeapfrogSums' indices; the support work is the caller's).
+  Sums updateVelocity(bool withMean) const {
+    if (!withMean) {
+      LeapfrogUpdate<false> pass;
+      return runPass(pass);
+    }
+    LeapfrogUpdate<true> pass;
+    pass.mean = state_->velocity.getLocalViewDevice(Tpetra::Access::OverwriteAll);
+    return runPass(pass);
+  }
+
+  /// Runs one velocity update pass over every owned row.
+  template <class Update> Sums runPass(Update& update) const {
+    update.loadSlot = loads_->slot;
+    update.external = loads_->nowDevice;
+    update.nextExternal = loads_->nextDevice;
+    update.loaded = !loads_->rows.empty();
+    update.internal = state_->internalForce.getLocalViewDevice(Tpetra::Access::ReadOnly);
+    if (damping_)
+      update.damping = damping_->getLocalViewDevice(Tpetra::Access::ReadOnly);
+    update.mass = dynamics_->mass().getLocalViewDevice(Tpetra::Access::ReadOnly);
+    update.inverseMass = dynamics_->inverseMass().getLocalViewDevice(Tpetra::Access::ReadOnly);
+    update.velocity = halfVelocity().getLocalViewDevice(Tpetra::Access::ReadWrite);
+    update.dt = dt_;
+    update.damped = damping_ != nullptr;
+    Sums local{};
+    Kokkos::parallel_reduce("leapfrog update",
+                            Kokkos::RangePolicy<ExecutionSpace>(
+                                0, update.blocks(static_cast<int>(update.velocity.extent(0)))),
+                            update, local.data());
+    return local;
+  }
+
+  /// One reduction a step carries all the terms (collective).
+  Sums overRanks(const Sums& local) const {
+    Sums global{};
+    MPI_Allreduce(local.data(), global.data(), static_cast<int>(local.size()), MPI_DOUBLE,
+                  MPI_SUM, run_->system.mpiComm());
+    return global;
+  }
+
+  double timeStep_ = 0.0, finalTime_ = 0.0, timeStepFraction_ = 0.0; ///< the deck's settings
+  RunContext* run_ = nullptr;
+  MotionState* state_ = nullptr;
+  std::unique_ptr<Dynamics> dynamics_;
+  double dt_ = 0.0;
+  std::unique_ptr<Vector> damping_;          ///< C v_{n+1/2}, with damping only
+  std::unique_ptr<Vector> halfBeforeBreaks_; ///< v_{n+1/2} of a step that breaks links
+  std::unique_ptr<RowLoads> loads_;
+  std::vector<double> prescribedNext_, prescribedAhead_; ///< p(t_{n+1}), p(t_{n+2})
+  std::vector<double> reaction_;        ///< support reactions at t_n, per constrained row
+  std::vector<double> constrainedHalf_; ///< v_{n+1/2} of the constrained rows
+  std::vector<int> constrainedLoadSlot_; ///< the loaded slot of each constrained row, or -1
 };
 
-const Registrar<Integrator, CentralDifference> registrar("Central Difference");
+const Registrar<Stepper, CentralDifference> registrar("Central Difference");
 
 } // namespace
 

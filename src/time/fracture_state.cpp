@@ -1,22 +1,22 @@
 #include "fracsim/time/fracture_state.hpp"
 
-#include "fracsim/app/simulation.hpp"
 #include "fracsim/io/run_times.hpp"
 
 namespace fracsim {
 
-FractureState::FractureState(const Model& model, LinkSystem& system)
-    : system_(system), enabled_(model.fracture.enabled),
-      maxBreaksPerSolve_(model.fracture.maxBreaksPerSolve),
-      broken_(static_cast<std::size_t>(model.lattice.numLinks()), 0) {
+FractureState::FractureState(const FractureParameters& parameters, const Lattice& lattice,
+                             LinkSystem& system)
+    : system_(system), enabled_(parameters.enabled),
+      maxBreaksPerSolve_(parameters.maxBreaksPerSolve),
+      broken_(static_cast<std::size_t>(lattice.numLinks()), 0) {
   if (!enabled_)
     return;
   std::vector<double> strain, rotation;
-  if (!model.lattice.criticalStrain.empty()) {
-    strain = model.lattice.criticalStrain;
-    rotation = model.lattice.criticalRotation;
+  if (!lattice.criticalStrain.empty()) {
+    strain = lattice.criticalStrain;
+    rotation = lattice.criticalRotation;
   } else {
-    drawThresholds(model.fracture, model.lattice.numLinks(), strain, rotation);
+    drawThresholds(parameters, lattice.numLinks(), strain, rotation);
   }
   system_.setThresholds(strain, rotation);
 }

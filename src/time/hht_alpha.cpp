@@ -1,7 +1,6 @@
 // Time Integrator/Type = HHT-alpha (paper eqs. 12-13): alpha in [-1/3, 0],
 // beta = (1 - alpha)^2 / 4, gamma = 1/2 - alpha.
 
-#include "fracsim/app/simulation.hpp"
 #include "fracsim/io/parameters.hpp"
 #include "fracsim/registry.hpp"
 #include "newmark_family.hpp"
@@ -11,8 +10,10 @@ namespace fracsim {
 namespace {
 
 /// The Hilber-Hughes-Taylor scheme.
-class HhtAlpha : public Integrator {
+class HhtAlpha : public NewmarkFamily {
 public:
+  HhtAlpha() : NewmarkFamily("HHT-alpha") {}
+
   Teuchos::ParameterList validParameters() const override {
     Teuchos::ParameterList list("HHT-alpha");
     declareDouble(list, "alpha", -0.1,
@@ -21,15 +22,14 @@ public:
     return list;
   }
 
-  void run(IntegratorContext& context) override {
-    const double alpha =
-        context.model.deck.sublist("Time Integrator").sublist("HHT-alpha").get<double>("alpha");
-    runNewmarkFamily(context, {alpha, 0.25 * (1.0 - alpha) * (1.0 - alpha), 0.5 - alpha},
-                     "HHT-alpha");
+  void readSettings(const Teuchos::ParameterList& timeIntegrator) override {
+    readSharedSettings(timeIntegrator);
+    const double alpha = timeIntegrator.sublist("HHT-alpha").get<double>("alpha");
+    coefficients_ = {alpha, 0.25 * (1.0 - alpha) * (1.0 - alpha), 0.5 - alpha};
   }
 };
 
-const Registrar<Integrator, HhtAlpha> registrar("HHT-alpha");
+const Registrar<Stepper, HhtAlpha> registrar("HHT-alpha");
 
 } // namespace
 

@@ -1,7 +1,6 @@
 // Time Integrator/Type = Newmark (paper eqs. 10-11): beta = 1/4, gamma = 1/2 by default (the
 // trapezoidal rule, no numerical dissipation).
 
-#include "fracsim/app/simulation.hpp"
 #include "fracsim/io/parameters.hpp"
 #include "fracsim/registry.hpp"
 #include "newmark_family.hpp"
@@ -11,8 +10,10 @@ namespace fracsim {
 namespace {
 
 /// Newmark's implicit scheme.
-class Newmark : public Integrator {
+class Newmark : public NewmarkFamily {
 public:
+  Newmark() : NewmarkFamily("Newmark") {}
+
   Teuchos::ParameterList validParameters() const override {
     Teuchos::ParameterList list("Newmark");
     declareDouble(list, "beta", 0.25, "Newmark beta (1/4: trapezoidal rule) [-]",
@@ -22,14 +23,14 @@ public:
     return list;
   }
 
-  void run(IntegratorContext& context) override {
-    const auto& list = context.model.deck.sublist("Time Integrator").sublist("Newmark");
-    runNewmarkFamily(context, {0.0, list.get<double>("beta"), list.get<double>("gamma")},
-                     "Newmark");
+  void readSettings(const Teuchos::ParameterList& timeIntegrator) override {
+    readSharedSettings(timeIntegrator);
+    const auto& list = timeIntegrator.sublist("Newmark");
+    coefficients_ = {0.0, list.get<double>("beta"), list.get<double>("gamma")};
   }
 };
 
-const Registrar<Integrator, Newmark> registrar("Newmark");
+const Registrar<Stepper, Newmark> registrar("Newmark");
 
 } // namespace
 

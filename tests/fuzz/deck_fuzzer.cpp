@@ -3,7 +3,7 @@
 // is a bug.
 
 #include "fracsim/input_error.hpp"
-#include "fracsim/io/input_deck.hpp"
+#include "fracsim/model/input_deck.hpp"
 
 #include <cstddef>
 #include <cstdint>

@@ -12,7 +12,8 @@
 
 namespace fracsim {
 
-struct Model;
+struct Lattice;
+struct OutputSettings;
 class OutputDirectory;
 class RunTimes;
 
@@ -33,10 +34,12 @@ struct StepState {
 /// The output files of one run in its staging directory.
 class RunOutput {
 public:
-  /// Outputs of the nodes and links this rank owns; `ownedNodes` and `ownedLinks` must outlive
-  /// it (the link system's lists: no copies of per-link arrays).
-  RunOutput(const Model& model, const OutputDirectory& directory,
-            const std::vector<int>& ownedNodes, const std::vector<int>& ownedLinks, MPI_Comm comm);
+  /// Outputs of the nodes and links this rank owns, as `settings` ask; `lattice`, `settings`,
+  /// `ownedNodes` and `ownedLinks` must outlive it (the link system's lists: no copies of
+  /// per-link arrays).
+  RunOutput(const Lattice& lattice, const OutputSettings& settings,
+            const OutputDirectory& directory, const std::vector<int>& ownedNodes,
+            const std::vector<int>& ownedLinks, MPI_Comm comm);
   ~RunOutput();
   RunOutput(const RunOutput&) = delete;
   RunOutput& operator=(const RunOutput&) = delete;

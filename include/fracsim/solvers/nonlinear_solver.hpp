@@ -4,6 +4,7 @@
 // Stratimikos stay in the .cpp.
 
 #include "fracsim/parallel/link_system.hpp"
+#include "fracsim/solvers/solver_settings.hpp"
 
 #include <Teuchos_ParameterList.hpp>
 
@@ -32,23 +33,6 @@ struct SolveReport {
   std::vector<double> updateNorms;   ///< ||dx|| of every Newton iteration
 };
 
-/// Settings of the nonlinear solve that fracsim owns (the rest is NOX's and Stratimikos' lists).
-struct NewtonSettings {
-  double relativeTolerance = 1e-10; ///< ||r|| <= this * ||r0|| converges
-  double absoluteTolerance = 1e-8;  ///< ||r|| <= this [N] converges
-  /// ... or ||dx|| <= this * ||x||, which the residual of a
-  /// slender lattice cannot always show: round-off of EA times the strain floors it.
-  double updateTolerance = 1e-10;
-  int maxIterations = 25;
-};
-
-/// Declares "Nonlinear Relative Tolerance", "Nonlinear Absolute Tolerance", "Nonlinear Update
-/// Tolerance" and "Maximum Nonlinear Iterations" in the Time Integrator valid list.
-void declareNewtonParameters(Teuchos::ParameterList& list);
-
-/// The Newton settings of a validated Time Integrator list.
-NewtonSettings readNewtonSettings(const Teuchos::ParameterList& list);
-
 /// What the Jacobians of a solver's problems are like, which picks the default linear solver.
 enum class Jacobian {
   Stiffness,     ///< K_T alone (static problems): ill-conditioned, a direct solver
@@ -72,9 +56,9 @@ public:
   NonlinearSolver(LinkSystem& system, const Teuchos::ParameterList& nonlinear,
                   const Teuchos::ParameterList& linear, const NewtonSettings& settings,
                   const std::string& path, Jacobian jacobian = Jacobian::Stiffness);
-  /// The solver of a scheme's steps, configured from its validated Time Integrator list (Newton
-  /// settings, Nonlinear Solver, Linear Solver), with the constrained dofs already set.
-  NonlinearSolver(LinkSystem& system, const Teuchos::ParameterList& timeIntegrator,
+  /// The solver of a scheme's steps, configured by the deck's solver settings, with the
+  /// constrained dofs already set.
+  NonlinearSolver(LinkSystem& system, const SolverSettings& settings, Jacobian jacobian,
                   const std::vector<char>& constrained);
   ~NonlinearSolver();
 

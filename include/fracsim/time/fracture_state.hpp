@@ -1,20 +1,19 @@
 #pragma once
-// Which links are broken, since when, and the energy they took with them (MODEL.md section 3),
-// shared by every integrator of a run.
+// Which links are broken, since when, and the energy they took with them (docs/model.md,
+// Fracture), shared by every scheme of a run.
 
 #include "fracsim/parallel/link_system.hpp"
+#include "fracsim/physics/fracture.hpp"
 
 #include <vector>
 
 namespace fracsim {
 
-struct Model;
-
 /// The fracture state of a run: thresholds, broken flags, break times and fracture energy.
 class FractureState {
 public:
   /// Draws the thresholds (or takes those of File geometry) and gives them to `system`.
-  FractureState(const Model& model, LinkSystem& system);
+  FractureState(const FractureParameters& parameters, const Lattice& lattice, LinkSystem& system);
 
   /// Whether Fracture/Enabled is on.
   bool enabled() const { return enabled_; }

@@ -1,4 +1,4 @@
-#include "fracsim/io/input_deck.hpp"
+#include "fracsim/model/input_deck.hpp"
 
 #include "fracsim/geometry/geometry_source.hpp"
 #include "fracsim/input_error.hpp"
@@ -8,7 +8,7 @@
 #include "fracsim/physics/contact.hpp"
 #include "fracsim/physics/fracture.hpp"
 #include "fracsim/physics/material.hpp"
-#include "fracsim/time/integrator_parameters.hpp"
+#include "fracsim/time/time_settings.hpp"
 
 #include <Teuchos_XMLParameterListHelpers.hpp>
 

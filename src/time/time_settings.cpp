@@ -1,24 +1,27 @@
-#include "fracsim/time/integrator_parameters.hpp"
+#include "fracsim/time/time_settings.hpp"
 
 #include "fracsim/input_error.hpp"
 #include "fracsim/io/parameters.hpp"
 #include "fracsim/registry.hpp"
-#include "fracsim/solvers/nonlinear_solver.hpp"
-#include "fracsim/time/integrator.hpp"
+#include "fracsim/time/stepper.hpp"
 
 #include <sstream>
 
 namespace fracsim {
 
-std::vector<std::string> integratorTypes() {
-  return Registry<Integrator>::instance().names();
+std::vector<std::string> stepperTypes() {
+  return Registry<Stepper>::instance().names();
 }
 
 Teuchos::ParameterList timeIntegratorValidParameters() {
   Teuchos::ParameterList list("Time Integrator");
-  declareChoice(list, "Type", "Central Difference", integratorTypes(),
-                "Central Difference (explicit), Newmark, HHT-alpha, Energy Decaying (implicit), "
-                "or Static (quasi-static load steps)");
+  const auto& registry = Registry<Stepper>::instance();
+  std::string schemes;
+  for (const auto& name : registry.names())
+    schemes += (schemes.empty() ? "" : ", ") + name + " (" +
+               registry.create(name)->traits().summary + ")";
+  declareChoice(list, "Type", "Central Difference", stepperTypes(),
+                "The time-stepping scheme, configured by the sublist of the same name: " + schemes);
   declareDouble(list, "Time Step", 1.0e-7, "Time step dt [s]", positive());
   declareDouble(list, "Final Time", 1.0e-3, "End of the simulated interval [s]", positive());
   declareDouble(list, "Rayleigh Mass Coefficient", 0.0, "a0 of the damping C = a0 M + a1 K0 [1/s]",
@@ -33,7 +36,6 @@ Teuchos::ParameterList timeIntegratorValidParameters() {
   declareNewtonParameters(list);
 
   // Every scheme declares its own sublist.
-  const auto& registry = Registry<Integrator>::instance();
   for (const auto& name : registry.names())
     list.set(name, registry.create(name)->validParameters());
 
@@ -48,10 +50,13 @@ Teuchos::ParameterList timeIntegratorValidParameters() {
 }
 
 TimeSettings readTimeSettings(const Teuchos::ParameterList& list, const std::string& path) {
-  TimeSettings settings{list.get<std::string>("Type"), list.get<double>("Time Step"),
+  TimeSettings settings{list.get<std::string>("Type"),
+                        list.get<double>("Time Step"),
                         list.get<double>("Final Time"),
                         list.get<double>("Rayleigh Mass Coefficient"),
-                        list.get<double>("Rayleigh Stiffness Coefficient")};
+                        list.get<double>("Rayleigh Stiffness Coefficient"),
+                        list.get<int>("Maximum Step Cuts"),
+                        readSolverSettings(list)};
   if (settings.finalTime < settings.timeStep) {
     std::ostringstream message;
     message << path << "/Final Time: " << settings.finalTime << " s is below the Time Step "
@@ -59,6 +64,12 @@ TimeSettings readTimeSettings(const Teuchos::ParameterList& list, const std::str
     throw InputError(message.str());
   }
   return settings;
+}
+
+std::unique_ptr<Stepper> createStepper(const Teuchos::ParameterList& list) {
+  auto stepper = Registry<Stepper>::instance().create(list.get<std::string>("Type"));
+  stepper->readSettings(list);
+  return stepper;
 }
 
 } // namespace fracsim

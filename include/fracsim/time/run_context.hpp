@@ -1,0 +1,54 @@
+#pragma once
+// What a run's time loop and its stepper work on: the resolved parts of the deck, the link
+// system, the outputs, and the state the steps advance.
+
+#include "fracsim/io/histories.hpp"
+#include "fracsim/parallel/tpetra_types.hpp"
+
+#include <iosfwd>
+
+namespace fracsim {
+
+struct Checkpoint;
+struct Conditions;
+struct Lattice;
+struct OutputSettings;
+struct TimeSettings;
+class FractureState;
+class LinkSystem;
+class Progress;
+class RunOutput;
+
+/// The run a time loop drives.
+struct RunContext {
+  const TimeSettings& time;
+  const Lattice& lattice;
+  const Conditions& conditions;
+  const OutputSettings& output;
+  LinkSystem& system;
+  RunOutput& outputs;
+  FractureState& fracture; ///< broken links; schemes break links through it
+  std::ostream& log;       ///< what the run does, line by line (rank 0 writes)
+  Progress& progress;      ///< steps taken, on standard error
+  const Checkpoint* restart = nullptr; ///< the state to continue from (--restart), or null
+};
+
+/// The state of the owned dofs that every scheme advances and the time loop writes, checks and
+/// checkpoints.
+struct MotionState {
+  /// Zero displacement, velocity and acceleration on the owned dofs of `system`.
+  explicit MotionState(LinkSystem& system);
+
+  Vector displacement;  ///< d: u, v, psi per owned node [m, m, rad]
+  Vector velocity;      ///< v; not written when atRest
+  /// a; central differences, which need no acceleration after their first half step, keep
+  /// v_{n+1/2} here instead (one vector fewer).
+  Vector acceleration;
+  Vector internalForce; ///< F_int(d), with contact [N, N, N m]
+  /// The energy terms the scheme accumulates; fracture and contact live in their owners
+  /// (TimeLoop::currentEnergy() has them all).
+  EnergyTerms energy;
+  bool atRest = false; ///< a static run: no velocity in the outputs
+};
+
+} // namespace fracsim

@@ -1,0 +1,26 @@
+#include "fracsim/model/model.hpp"
+
+#include "fracsim/geometry/geometry_source.hpp"
+#include "fracsim/model/input_deck.hpp"
+
+namespace fracsim {
+
+Model setUpModel(Teuchos::ParameterList deck, const std::string& deckDirectory) {
+  validateDeck(deck);
+  Model model;
+  model.material = readMaterial(deck.sublist("Material"));
+  model.fracture = readFractureParameters(deck.sublist("Fracture"));
+  model.contact = readContactParameters(deck.sublist("Contact"));
+  model.geometryType = deck.sublist("Geometry").get<std::string>("Type");
+  model.lattice = buildLattice(deck.sublist("Geometry"), kDeckRoot + "/Geometry",
+                               model.material.density, deckDirectory);
+  model.conditions = readConditions(deck, model.lattice, kDeckRoot);
+  model.time = readTimeSettings(deck.sublist("Time Integrator"), kDeckRoot + "/Time Integrator");
+  model.stepper = createStepper(deck.sublist("Time Integrator"));
+  model.output = readOutputSettings(deck.sublist("Output"), model.lattice, kDeckRoot + "/Output");
+  model.deck = std::move(deck);
+  model.deck.setName(kDeckRoot);
+  return model;
+}
+
+} // namespace fracsim

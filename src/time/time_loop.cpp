@@ -1,0 +1,249 @@
+#include "fracsim/time/time_loop.hpp"
+
+#include "fracsim/app/interruption.hpp"
+#include "fracsim/geometry/lattice.hpp"
+#include "fracsim/input_error.hpp"
+#include "fracsim/io/checkpoint.hpp"
+#include "fracsim/io/output_settings.hpp"
+#include "fracsim/io/progress.hpp"
+#include "fracsim/io/run_output.hpp"
+#include "fracsim/io/run_times.hpp"
+#include "fracsim/parallel/contact_system.hpp"
+#include "fracsim/parallel/link_system.hpp"
+#include "fracsim/time/fracture_state.hpp"
+#include "fracsim/time/time_settings.hpp"
+
+#include <cmath>
+#include <ostream>
+#include <sstream>
+
+namespace fracsim {
+
+TimeLoop::TimeLoop(RunContext& run, Stepper& stepper)
+    : run_(run), stepper_(stepper), traits_(stepper.traits()), state_(run.system) {}
+
+void TimeLoop::run() {
+  plan_ = stepper_.initialize(run_, state_);
+  // A restart takes the state after its step instead (the histories up to it are copied).
+  int first = 0;
+  if (run_.restart) {
+    first = restoreShared(*run_.restart);
+    stepper_.restore(*run_.restart);
+  }
+  stepper_.start(first);
+  if (first == 0) {
+    if (traits_.checksEnergyBalance)
+      initialEnergy_ = currentEnergy().held();
+    write(0, stepper_.stepTime(0));
+  }
+  run_.progress.start(plan_.steps, stepper_.stepTime(plan_.steps));
+  for (int n = first; n < plan_.steps; ++n) {
+    const double next = stepper_.stepTime(n + 1);
+    advance(n + 1, n * plan_.dt, plan_.dt);
+    write(n + 1, next);
+    if (traits_.checksEnergyBalance)
+      stopIfUnstable(n + 1, next);
+    checkpointOrStop(n + 1, next);
+    run_.progress.step(n + 1, next);
+  }
+  run_.progress.finish();
+  if (run_.system.comm()->getRank() == 0)
+    stepper_.finish(run_.log, plan_.steps, cutSteps_);
+}
+
+void TimeLoop::advance(int step, double t, double h) {
+  const std::string& scheme = traits_.name;
+  if (!traits_.cutsSteps) {
+    if (!stepper_.takeStep(step, t, h, isFieldStep(step)))
+      throw SolutionError(scheme + ": " + traits_.stepName + " " + std::to_string(step) +
+                          " did not converge");
+    return;
+  }
+  const int maxCuts = run_.time.maxStepCuts;
+  double reached = t;
+  // Depth-first halving: each interval either converges or is split in two.
+  std::function<int(double, double, int)> interval = [&](double start, double length,
+                                                         int cuts) -> int {
+    if (stepper_.takeStep(step, start, length, isFieldStep(step))) {
+      reached = start + length;
+      return 1;
+    }
+    if (cuts == maxCuts)
+      return 0;
+    const int firstHalf = interval(start, 0.5 * length, cuts + 1);
+    if (firstHalf == 0)
+      return 0;
+    const int secondHalf = interval(start + 0.5 * length, 0.5 * length, cuts + 1);
+    return secondHalf == 0 ? 0 : firstHalf + secondHalf;
+  };
+  const int taken = interval(t, h, 0);
+  if (taken > 1) {
+    ++cutSteps_;
+    if (run_.system.comm()->getRank() == 0)
+      run_.log << "fracsim: " << scheme << ": step " << step << " (t = " << t + h
+               << " s) did not converge; taken in " << taken << " sub-steps\n";
+  }
+  if (taken > 0)
+    return;
+  // The state at `reached` is good: write what step `step - 1` did not already.
+  if (reached > t)
+    writeNow(reached, true, true);
+  else
+    writeNow(reached, !isFieldStep(step - 1), !isTrackedStep(step - 1));
+  std::ostringstream message;
+  message << scheme << ": step " << step << " (t = " << t + h << " s) did not converge";
+  if (maxCuts > 0)
+    message << ", not even cut " << maxCuts << " times, to dt = " << std::ldexp(h, -maxCuts)
+            << " s";
+  message << " (Time Integrator/Maximum Step Cuts); the last good state, at t = " << reached
+          << " s, is the last output";
+  throw SolutionError(message.str());
+}
+
+bool TimeLoop::isFieldStep(int step) const {
+  return traits_.writesEveryStep || step % run_.output.interval == 0 || step == plan_.steps;
+}
+
+bool TimeLoop::isTrackedStep(int step) const {
+  return traits_.writesEveryStep || step % run_.output.trackedInterval == 0 ||
+         step == plan_.steps;
+}
+
+void TimeLoop::write(int step, double t) const {
+  writeNow(t, isFieldStep(step), isTrackedStep(step));
+}
+
+void TimeLoop::writeNow(double t, bool fields, bool tracked) const {
+  StepState step;
+  step.fields = fields;
+  step.tracked = tracked;
+  if (!step.fields && !step.tracked)
+    return;
+  // The outputs read the state's own host views.
+  const auto displacement = state_.displacement.getLocalViewHost(Tpetra::Access::ReadOnly);
+  const auto velocity = state_.velocity.getLocalViewHost(Tpetra::Access::ReadOnly);
+  const auto force = state_.internalForce.getLocalViewHost(Tpetra::Access::ReadOnly);
+  step.time = t;
+  step.displacement = displacement.data();
+  step.velocity = state_.atRest ? nullptr : velocity.data();
+  step.internalForce = force.data();
+  step.linkBroken = &run_.fracture.broken();
+  step.energy = currentEnergy();
+  run_.outputs.write(step);
+}
+
+EnergyTerms TimeLoop::currentEnergy() const {
+  EnergyTerms terms = state_.energy;
+  terms.fracture = run_.fracture.energy();
+  terms.contact = run_.system.contactEnergy();
+  return terms;
+}
+
+void TimeLoop::stopIfUnstable(int step, double t) {
+  const EnergyTerms terms = currentEnergy();
+  const double error = terms.balanceError(initialEnergy_);
+  if (step == 1 && std::isfinite(error))
+    startUpError_ = error;
+  // A stable run's error is a small fraction of what it was given (2e-3 for the scabbing deck
+  // with fracture and contact); an unstable one exceeds it within a few steps.
+  const double given =
+      initialEnergy_ + std::max(0.0, terms.externalWork) + std::max(0.0, startUpError_);
+  const double created = error - startUpError_;
+  const bool finite = std::isfinite(terms.held()) && std::isfinite(error);
+  if (finite && !(created > given))
+    return;
+  writeNow(t, !isFieldStep(step), !isTrackedStep(step));
+  std::ostringstream message;
+  message.precision(6);
+  message << traits_.name << ": ";
+  if (finite)
+    message << "unstable at step " << step << " of " << plan_.steps << " (t = " << t
+            << " s): the lattice gained " << created << " J from nowhere, more than the " << given
+            << " J its initial state, loads and supports gave it";
+  else
+    message << "the solution became infinite or NaN at step " << step << " of " << plan_.steps
+            << " (t = " << t << " s)";
+  message << "; the step of " << plan_.dt
+          << " s exceeds the critical step of the stiffness reached (the critical step is that "
+             "of the initial stiffness; contact and large rotations stiffen the lattice): use a "
+             "smaller Time Integrator/Time Step (or Central Difference/Time Step Fraction) or "
+             "Contact/Penalty Stiffness. The state at that step is the last output";
+  throw SolutionError(message.str());
+}
+
+void TimeLoop::checkpointOrStop(int step, double t) {
+  const int signal = stopSignal(run_.system.mpiComm(), step);
+  const int interval = run_.output.checkpointInterval;
+  if (traits_.restartable && (signal || (interval > 0 && step % interval == 0 && step < plan_.steps)))
+    writeCheckpoint(step, t);
+  if (!signal)
+    return;
+  // Stops after this step: writes what it did not, then says where the run stopped.
+  writeNow(t, !isFieldStep(step), !isTrackedStep(step));
+  std::string message = stopMessage(traits_.name, signal,
+                                    traits_.stepName + " " + std::to_string(step) + " of " +
+                                        std::to_string(plan_.steps),
+                                    t, run_.output.directory);
+  if (traits_.restartable)
+    message += "; go on with --restart=" + run_.output.directory + ".failed/checkpoint.h5";
+  throw Interrupted(message, signal);
+}
+
+void TimeLoop::writeCheckpoint(int step, double t) const {
+  TimedScope timed(run_.system.runTimes(), RunTimes::Output);
+  const LinkSystem& system = run_.system;
+  Checkpoint checkpoint;
+  checkpoint.scheme = traits_.name;
+  checkpoint.step = step;
+  checkpoint.steps = plan_.steps;
+  checkpoint.time = t;
+  checkpoint.dt = plan_.dt;
+  checkpoint.numNodes = run_.lattice.numNodes();
+  checkpoint.numLinks = run_.lattice.numLinks();
+  checkpoint.displacement = system.gatherGlobal(state_.displacement);
+  checkpoint.linkBroken = run_.fracture.broken();
+  checkpoint.breakTime = run_.fracture.breakTime();
+  checkpoint.fractureEnergy = run_.fracture.energy();
+  checkpoint.externalWork = state_.energy.externalWork;
+  checkpoint.damping = state_.energy.damping;
+  checkpoint.numerical = state_.energy.numerical;
+  checkpoint.initialEnergy = initialEnergy_;
+  checkpoint.startUpError = startUpError_;
+  if (const ContactSystem* contact = system.contact()) {
+    contact->committedSlips(checkpoint.slipPairs, checkpoint.slips);
+    checkpoint.contactPotential = contact->committedPotential();
+    checkpoint.contactDissipated = contact->dissipated();
+  }
+  stepper_.save(checkpoint);
+  if (system.comm()->getRank() == 0)
+    fracsim::writeCheckpoint(run_.outputs.path("checkpoint.h5"), checkpoint);
+  system.comm()->barrier();
+}
+
+int TimeLoop::restoreShared(const Checkpoint& checkpoint) {
+  if (checkpoint.steps != plan_.steps ||
+      std::abs(checkpoint.dt - plan_.dt) > 1e-12 * plan_.dt) {
+    std::ostringstream message;
+    message << "--restart: the checkpoint belongs to a run of " << checkpoint.steps
+            << " steps of " << checkpoint.dt << " s; this deck gives " << plan_.steps
+            << " steps of " << plan_.dt << " s";
+    throw InputError(message.str());
+  }
+  LinkSystem& system = run_.system;
+  system.scatterOwned(checkpoint.displacement, state_.displacement);
+  run_.fracture.restore(checkpoint.linkBroken, checkpoint.breakTime, checkpoint.fractureEnergy);
+  if (ContactSystem* contact = system.contact())
+    contact->restore(checkpoint.slipPairs, checkpoint.slips, checkpoint.contactPotential,
+                     checkpoint.contactDissipated, checkpoint.displacement);
+  state_.energy.externalWork = checkpoint.externalWork;
+  state_.energy.damping = checkpoint.damping;
+  state_.energy.numerical = checkpoint.numerical;
+  initialEnergy_ = checkpoint.initialEnergy;
+  startUpError_ = checkpoint.startUpError;
+  if (system.comm()->getRank() == 0)
+    run_.log << "fracsim: restarting after step " << checkpoint.step << " (t = "
+             << checkpoint.time << " s)\n";
+  return checkpoint.step;
+}
+
+} // namespace fracsim
