@@ -1,5 +1,5 @@
-// The deck contract (INPUT.md): validation messages name the full path, defaults are filled,
-// inconsistent decks fail, and a failed run leaves the output directory as it was.
+// The deck contract (docs/deck-reference.md): validation messages name the full path, defaults
+// are filled, inconsistent decks fail, and a failed run leaves the output directory as it was.
 
 #include "fracsim/app/simulation.hpp"
 #include "fracsim/input_error.hpp"
@@ -313,31 +313,34 @@ TEST(Run, AFailedRunLeavesTheOutputDirectoryUntouched) {
   EXPECT_TRUE(std::filesystem::exists(results / "deck.xml"));
 }
 
-TEST(Readme, ParameterTablesAreTheGeneratedOnes) {
-  const std::string readme = readFile(std::string(FRACSIM_SOURCE_DIR) + "/README.md");
+TEST(DeckReference, ParameterTablesAreTheGeneratedOnes) {
+  const std::string reference =
+      readFile(std::string(FRACSIM_SOURCE_DIR) + "/docs/deck-reference.md");
   const std::string begin = "<!-- parameters:begin -->\n", end = "<!-- parameters:end -->";
-  const auto from = readme.find(begin), to = readme.find(end);
+  const auto from = reference.find(begin), to = reference.find(end);
   ASSERT_NE(from, std::string::npos);
   ASSERT_NE(to, std::string::npos);
   std::ostringstream generated;
   printParametersMarkdown(*fracsimValidParameters(), kDeckRoot, generated);
   std::string expected = generated.str();
   expected.erase(0, expected.find_first_not_of('\n'));
-  EXPECT_EQ(readme.substr(from + begin.size(), to - from - begin.size()), expected)
-      << "run scripts/update-readme-parameters";
+  EXPECT_EQ(reference.substr(from + begin.size(), to - from - begin.size()), expected)
+      << "run scripts/update-deck-reference";
 }
 
-TEST(Readme, DocumentsEveryParameter) {
-  const std::string readme = readFile(std::string(FRACSIM_SOURCE_DIR) + "/README.md");
-  ASSERT_FALSE(readme.empty());
+TEST(DeckReference, DocumentsEveryParameter) {
+  const std::string reference =
+      readFile(std::string(FRACSIM_SOURCE_DIR) + "/docs/deck-reference.md");
+  ASSERT_FALSE(reference.empty());
   std::function<void(const ParameterList&, const std::string&)> visit =
       [&](const ParameterList& list, const std::string& path) {
         for (auto it = list.begin(); it != list.end(); ++it) {
           const std::string& name = list.name(it);
           // A parameter as `name` in a table, a list as the end of a `path/name` heading.
-          const bool documented = readme.find("`" + name + "`") != std::string::npos ||
-                                  readme.find("/" + name + "`") != std::string::npos;
-          EXPECT_TRUE(documented) << path << "/" << name << " is not documented in README.md";
+          const bool documented = reference.find("`" + name + "`") != std::string::npos ||
+                                  reference.find("/" + name + "`") != std::string::npos;
+          EXPECT_TRUE(documented) << path << "/" << name
+                                  << " is not documented in docs/deck-reference.md";
           if (list.entry(it).isList())
             visit(list.sublist(name), path + "/" + name);
         }
