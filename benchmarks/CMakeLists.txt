@@ -1,5 +1,5 @@
 # Benchmarks (Google Benchmark). Run them all with scripts/run-benchmarks; results go to
-# build/benchmarks/*.json and the README quotes them with the machine, backend and ranks.
+# build/benchmarks/*.json and docs/performance.md quotes them with the machine, backend and ranks.
 find_package(benchmark REQUIRED)
 add_executable(lattice_generation_benchmark lattice_generation_benchmark.cpp)
 target_link_libraries(lattice_generation_benchmark PRIVATE fracsim_core benchmark::benchmark fracsim_warnings)

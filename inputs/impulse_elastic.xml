@@ -1,5 +1,5 @@
 <!--
-  Elastic impulse test (the paper's figures 5 to 7; MODEL.md section 7), Energy Decaying variant.
+  Elastic impulse test (the paper's figures 5 to 7; docs/model.md), Energy Decaying variant.
 
   What it models: the square of tension_square.xml (0.1 m x 0.1 m, 0.1 m thick, resting on its
   bottom face) loaded by 5 kN upwards on its top face, ramped up over 1 ms so that the square
@@ -21,8 +21,8 @@
   to 1.0e-4 m/s in the sixth, while under Newmark it stays near 8e-3 m/s. The price: 49 % of
   the 5.2 mJ released is booked as numerical dissipation by 4 ms, and the low mode loses about
   1.7 % of its amplitude per period. scripts/plot-results with its release option draws and
-  prints this comparison (README, Plots). The impulse_elastic*.xml decks differ only in their
-  Time Integrator.
+  prints this comparison (docs/tutorial.md, part 6). The impulse_elastic*.xml decks differ only
+  in their Time Integrator.
 -->
 <ParameterList name="fracsim">
   <ParameterList name="Geometry">

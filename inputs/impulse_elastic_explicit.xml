@@ -1,5 +1,5 @@
 <!--
-  Elastic impulse test (the paper's figures 5 to 7; MODEL.md section 7), Central Difference variant.
+  Elastic impulse test (the paper's figures 5 to 7; docs/model.md), Central Difference variant.
 
   What it models: the square of tension_square.xml (0.1 m x 0.1 m, 0.1 m thick, resting on its
   bottom face) loaded by 5 kN upwards on its top face, ramped up over 1 ms so that the square

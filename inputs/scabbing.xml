@@ -1,5 +1,5 @@
 <!--
-  Beam scabbing (the paper's figures 2 and 3; MODEL.md section 7).
+  Beam scabbing (the paper's figures 2 and 3; docs/model.md, "The paper's examples").
 
   What it models: a plain-concrete beam, 0.4 m long, 0.1 m deep and 0.1 m thick, simply supported
   at its two bottom corners (three-point-bending supports), hit at the middle of its upper face by

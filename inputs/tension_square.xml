@@ -1,5 +1,5 @@
 <!--
-  Dynamic tension of a square (the paper's figure 4; MODEL.md section 7).
+  Dynamic tension of a square (the paper's figure 4; docs/model.md, "The paper's examples").
 
   What it models: a plain-concrete square, 0.1 m x 0.1 m, 0.1 m thick, resting on its bottom face
   (the bottom cells held vertically, the bottom-left one also horizontally) and pulled up by its

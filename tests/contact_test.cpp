@@ -1,5 +1,5 @@
-// Contact between unlinked cells (MODEL.md section 4) against independent references: the exact
-// overlap of two squares, the area gradient and the force against central differences of the
+// Contact between unlinked cells (docs/model.md, "Contact") against independent references: the
+// exact overlap of two squares, the area gradient and the force against central differences of the
 // area and of the potential, Coulomb's cap on friction, an undeformed lattice that never touches,
 // two cells that collide elastically (penetration against the spring-mass solution, energy kept
 // to 1 %), and a notched bar whose crack closes in compression and carries the load again.

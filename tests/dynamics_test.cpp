@@ -1,7 +1,7 @@
-// The time integrators (MODEL.md section 5) through the program, against independent references:
-// a one-dof axial oscillator against each scheme's own recurrence written out here, the critical
-// step of central differences, energy conservation of Newmark on a linear lattice, and the energy
-// of a link whirling about a pin (large rotations) for the energy-decaying scheme.
+// The time integrators (docs/model.md, "Time integration") through the program, against independent
+// references: a one-dof axial oscillator against each scheme's own recurrence written out here, the
+// critical step of central differences, energy conservation of Newmark on a linear lattice, and the
+// energy of a link whirling about a pin (large rotations) for the energy-decaying scheme.
 
 #include "fracsim/app/interruption.hpp"
 #include "fracsim/app/simulation.hpp"
@@ -92,7 +92,7 @@ const std::string kOscillatorConditions = R"xml(  <ParameterList name="Boundary 
 )xml";
 
 /// u_n of each scheme's recurrence for m u'' + k u = 0, u_0 = 0, v_0 = V, written out from the
-/// schemes' definitions (MODEL.md section 5), independently of fracsim.
+/// schemes' definitions (docs/model.md, "Time integration"), independently of fracsim.
 std::vector<double> recurrence(const std::string& scheme, double w, double dt, int steps,
                                double alpha1 = 0, double alpha2 = 0, double hht = 0) {
   const double k = kStiffness, m = kMass;
@@ -379,7 +379,7 @@ TEST(EnergyDecaying, ConservesEnergyWithoutDissipationAndDecaysWithIt) {
 }
 
 TEST(EnergyDecaying, WhatHhtAndTheForceAveragedVariantDoOnTheWhirl) {
-  // The same large-rotation problem, for the record (README, "Time integrators"): the total
+  // The same large-rotation problem, for the record (docs/model.md, "Energy Decaying"): the total
   // energy's largest step-to-step increase and its final value, relative to the initial one.
   auto summary = [](const std::vector<std::vector<double>>& rows) {
     const double initial = rows[0][1] + rows[0][2];

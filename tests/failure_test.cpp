@@ -1,5 +1,6 @@
 // everyRankFailed: the ranks that fail alike agree at once; a rank that fails alone learns it
-// within the timeout (and the program then takes the others down; checked by hand, see README).
+// within the timeout (and the program then takes the others down; checked by hand, see
+// docs/running.md).
 
 #include "fracsim/app/failure.hpp"
 

@@ -1,4 +1,4 @@
-// Brittle fracture (MODEL.md section 3) against independent references: the thresholds' law,
+// Brittle fracture (docs/model.md, "Fracture") against independent references: the thresholds' law,
 // a regular bar in uniaxial tension that must break at N EA eps_cr in static and dynamic runs,
 // a link that must break at its rotation threshold, and the energy books of a fracturing run.
 

@@ -1,4 +1,4 @@
-// Lattice generation (MODEL.md section 1): clipped Voronoi cells, regular lattices, sections.
+// Lattice generation (docs/model.md, "Lattice"): clipped Voronoi cells, regular lattices, sections.
 
 #include "fracsim/geometry/lattice.hpp"
 #include "fracsim/geometry/tessellation.hpp"

@@ -1,4 +1,4 @@
-// File geometry (INPUT.md): round trip, and each malformed file named with its line.
+// File geometry (docs/deck-reference.md): round trip, and each malformed file named with its line.
 
 #include "fracsim/geometry/lattice_file.hpp"
 #include "fracsim/geometry/tessellation.hpp"

@@ -1,5 +1,6 @@
-// Outputs (INPUT.md): fields.h5 written in parallel re-reads to the same numbers, fields.xdmf
-// points at it, CSV headers are the contract's, and the staging folder protects earlier results.
+// Outputs (docs/outputs.md): fields.h5 written in parallel re-reads to the same numbers,
+// fields.xdmf points at it, CSV headers are the contract's, and the staging folder protects earlier
+// results.
 
 #include "fracsim/geometry/tessellation.hpp"
 #include "fracsim/io/field_writer.hpp"

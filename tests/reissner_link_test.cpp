@@ -1,5 +1,5 @@
-// The Reissner link law (MODEL.md section 2) against independent references: rigid motions,
-// finite differences of the energy and the force, and the linear Timoshenko beam.
+// The Reissner link law (docs/model.md, "Beam links") against independent references: rigid
+// motions, finite differences of the energy and the force, and the linear Timoshenko beam.
 
 #include "fracsim/physics/reissner_link.hpp"
 
@@ -13,7 +13,7 @@ using namespace fracsim;
 namespace {
 
 LinkSection section(double angle, double length = 0.01) {
-  // A 1 cm concrete link of facet 1 cm, thickness 0.1 m: EA, GA_s, EI of MODEL.md section 1.
+  // A 1 cm concrete link of facet 1 cm, thickness 0.1 m: EA, GA_s, EI of docs/model.md, "Lattice".
   const double E = 3.0e10, G = 1.25e10, h = 0.01, t = 0.1;
   return {length, std::cos(angle), std::sin(angle), E * h * t, G * h * t, E * t * h * h * h / 12.0};
 }

@@ -1,4 +1,4 @@
-// Geometry/Type = File: nodes and links from CSV files (INPUT.md, "File geometry").
+// Geometry/Type = File: nodes and links from CSV files (docs/deck-reference.md, "File geometry").
 
 #include "fracsim/geometry/geometry_source.hpp"
 #include "fracsim/geometry/lattice_file.hpp"

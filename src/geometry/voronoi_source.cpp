@@ -12,7 +12,7 @@ namespace fracsim {
 
 namespace {
 
-/// Random Voronoi lattice of a rectangle (MODEL.md section 1).
+/// Random Voronoi lattice of a rectangle (docs/model.md, "Lattice").
 class VoronoiSource : public GeometrySource {
 public:
   Teuchos::ParameterList validParameters() const override {

@@ -204,9 +204,9 @@ void setGmres(Teuchos::ParameterList& list) {
 
 /// Stratimikos' defaults on this stack. Mass-dominated Jacobians (implicit steps) above
 /// kDirectSolverMaxDofs or on several ranks: GMRES preconditioned by point Jacobi, 4 to 7 times
-/// faster than KLU2 from 1e4 cells on (README). Otherwise KLU2 on one rank; on several, where
-/// Amesos2 is wrong in Trilinos 13.2, GMRES preconditioned by block Jacobi with a KLU2 solve of
-/// each rank's block.
+/// faster than KLU2 from 1e4 cells on (docs/performance.md). Otherwise KLU2 on one rank; on
+/// several, where Amesos2 is wrong in Trilinos 13.2, GMRES preconditioned by block Jacobi with a
+/// KLU2 solve of each rank's block.
 Teuchos::ParameterList defaultLinearSolver(int ranks, Jacobian jacobian, long long dofs) {
   Teuchos::ParameterList list("Linear Solver");
   if (jacobian == Jacobian::MassDominated && (ranks > 1 || dofs > kDirectSolverMaxDofs)) {

@@ -1,6 +1,6 @@
 #pragma once
 // The discrete model's geometry: rigid cells, one node at each nucleus, and the beam links
-// between neighbouring cells (MODEL.md section 1). Plain data, no Trilinos, no CGAL.
+// between neighbouring cells (docs/model.md, "Lattice"). Plain data, no Trilinos, no CGAL.
 
 #include <cmath>
 #include <cstdint>

@@ -1,5 +1,5 @@
 #pragma once
-// The File geometry source's CSV contract (INPUT.md, "File geometry").
+// The File geometry source's CSV contract (docs/deck-reference.md, "File geometry").
 
 #include "fracsim/geometry/lattice.hpp"
 

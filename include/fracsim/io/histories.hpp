@@ -1,5 +1,5 @@
 #pragma once
-// The CSV outputs of INPUT.md: energy.csv, tracked.csv and links.csv. Their columns are part
+// The CSV outputs of docs/outputs.md: energy.csv, tracked.csv and links.csv. Their columns are part
 // of the contract. Only the rank given `active = true` writes (rank 0 by convention).
 
 #include "fracsim/geometry/lattice.hpp"
@@ -33,7 +33,7 @@ private:
   bool active_;
 };
 
-/// The energy terms of one output step [J] (MODEL.md section 5).
+/// The energy terms of one output step [J] (docs/model.md, "Energy accounting").
 struct EnergyTerms {
   double kinetic = 0.0;
   double stored = 0.0;

@@ -1,5 +1,5 @@
 #pragma once
-// The input deck: one Teuchos XML parameter list named "fracsim" (INPUT.md).
+// The input deck: one Teuchos XML parameter list named "fracsim" (docs/deck-reference.md).
 
 #include <Teuchos_ParameterList.hpp>
 #include <Teuchos_RCP.hpp>

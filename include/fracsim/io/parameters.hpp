@@ -87,7 +87,8 @@ std::vector<std::string> closestNames(const std::string& name,
                                       const std::vector<std::string>& candidates);
 
 /// Writes `valid` as Markdown: one table per list (parameter, type, default, valid values,
-/// documentation), headed by the list's path below `path`. The README's tables come from here.
+/// documentation), headed by the list's path below `path`. The tables of docs/deck-reference.md
+/// come from here.
 void printParametersMarkdown(const Teuchos::ParameterList& valid, const std::string& path,
                              std::ostream& out);
 

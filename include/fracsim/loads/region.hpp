@@ -1,5 +1,6 @@
 #pragma once
-// Selections of cells for boundary conditions, loads and initial conditions (MODEL.md section 6).
+// Selections of cells for boundary conditions, loads and initial conditions (docs/model.md,
+// "Loads and boundary conditions").
 
 #include "fracsim/geometry/lattice.hpp"
 

@@ -1,5 +1,6 @@
 #pragma once
-// Scalar functions of time that scale loads and prescribed motions (MODEL.md section 6).
+// Scalar functions of time that scale loads and prescribed motions (docs/model.md,
+// "Loads and boundary conditions").
 
 #include <Teuchos_ParameterList.hpp>
 

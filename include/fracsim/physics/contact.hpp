@@ -1,6 +1,6 @@
 #pragma once
-// Parameters of the penalty contact between unlinked cells (MODEL.md section 4); the law is in
-// physics/polygon_contact.hpp, the search and assembly in parallel/contact_system.hpp.
+// Parameters of the penalty contact between unlinked cells (docs/model.md, "Contact"); the law is
+// in physics/polygon_contact.hpp, the search and assembly in parallel/contact_system.hpp.
 
 #include <Teuchos_ParameterList.hpp>
 

@@ -1,5 +1,5 @@
 #pragma once
-// The brittle link-failure criterion of MODEL.md section 3 and its random thresholds.
+// The brittle link-failure criterion of docs/model.md, "Fracture" and its random thresholds.
 
 #include "fracsim/physics/reissner_link.hpp"
 

@@ -1,6 +1,6 @@
 #pragma once
-// The rectangular section of a link (MODEL.md section 1): its facet length h times the lattice's
-// thickness t. Device-callable, so that the lattice and the kernels share one formula.
+// The rectangular section of a link (docs/model.md, "Lattice"): its facet length h times the
+// lattice's thickness t. Device-callable, so that the lattice and the kernels share one formula.
 
 #include <Kokkos_Macros.hpp>
 

@@ -1,5 +1,5 @@
 #pragma once
-// Elastic constants of the links and density of the cells (MODEL.md section 1).
+// Elastic constants of the links and density of the cells (docs/model.md, "Lattice").
 
 #include <Teuchos_ParameterList.hpp>
 

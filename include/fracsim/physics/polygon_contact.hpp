@@ -1,5 +1,5 @@
 #pragma once
-// The contact law between two unlinked rigid cells (MODEL.md section 4), as pure functions on
+// The contact law between two unlinked rigid cells (docs/model.md, "Contact"), as pure functions on
 // plain values: the exact overlap of the two convex cell polygons in their current positions and
 // the penalty potential
 //   W = (k_p t / (2 l_ab)) A^2,
