@@ -14,7 +14,7 @@
 //     1e-6 s, KLU2's numeric factorisation (its symbolic one done once, before) and the solve.
 //     time_step_benchmark's EnergyDecaying gives the whole iteration on the same lattices.
 
-#include "fracsim/app/floating_point.hpp"
+#include "fracsim/base/floating_point.hpp"
 #include "fracsim/geometry/tessellation.hpp"
 #include "fracsim/parallel/link_system.hpp"
 #include "fracsim/parallel/partition.hpp"

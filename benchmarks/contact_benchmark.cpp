@@ -8,7 +8,7 @@
 //   ContactListing: the same with the candidates listed again (the bin grid and the pair
 //     list), which a run pays once the cells moved by half the skin.
 
-#include "fracsim/app/floating_point.hpp"
+#include "fracsim/base/floating_point.hpp"
 #include "fracsim/geometry/tessellation.hpp"
 #include "fracsim/parallel/contact_system.hpp"
 #include "fracsim/parallel/partition.hpp"

@@ -9,7 +9,7 @@
 // Rates are over wall time (the file system works while the processes wait). The files go to a
 // scratch folder under the system's temporary directory, removed at the end.
 
-#include "fracsim/app/floating_point.hpp"
+#include "fracsim/base/floating_point.hpp"
 #include "fracsim/geometry/tessellation.hpp"
 #include "fracsim/io/field_writer.hpp"
 #include "fracsim/parallel/partition.hpp"

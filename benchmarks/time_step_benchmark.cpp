@@ -13,7 +13,7 @@
 //     dominated by its mass term; the default from 1 500 dofs on), 2: CG + MueLu, 3: GMRES +
 //     MueLu, 4: KLU2 (one rank only; the default below 1 500 dofs).
 
-#include "fracsim/app/floating_point.hpp"
+#include "fracsim/base/floating_point.hpp"
 #include "fracsim/app/simulation.hpp"
 
 #include "mpi_benchmark_main.hpp"

@@ -2,8 +2,10 @@
 # fracsim program.
 add_library(fracsim_core SHARED
   app/failure.cpp
-  app/interruption.cpp
   app/simulation.cpp
+  base/parameters.cpp
+  base/run_times.cpp
+  base/stop_signals.cpp
   geometry/file_source.cpp
   geometry/geometry_source.cpp
   geometry/lattice.cpp
@@ -11,21 +13,19 @@ add_library(fracsim_core SHARED
   geometry/point_sets.cpp
   geometry/regular_source.cpp
   geometry/voronoi_source.cpp
+  io/checkpoint.cpp
+  io/crack_picture.cpp
   io/field_writer.cpp
   io/histories.cpp
   io/output_directory.cpp
-  io/checkpoint.cpp
-  io/crack_picture.cpp
   io/output_settings.cpp
   io/progress.cpp
-  io/parameters.cpp
   io/run_output.cpp
-  io/run_times.cpp
-  model/input_deck.cpp
-  model/model.cpp
   loads/conditions.cpp
   loads/region.cpp
   loads/time_function.cpp
+  model/input_deck.cpp
+  model/model.cpp
   parallel/contact_system.cpp
   parallel/link_system.cpp
   parallel/partition.cpp

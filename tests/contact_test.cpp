@@ -5,7 +5,7 @@
 // to 1 %), and a notched bar whose crack closes in compression and carries the load again.
 
 #include "fracsim/geometry/geometry_source.hpp"
-#include "fracsim/io/parameters.hpp"
+#include "fracsim/base/parameters.hpp"
 #include "fracsim/parallel/contact_system.hpp"
 #include "fracsim/physics/polygon_contact.hpp"
 

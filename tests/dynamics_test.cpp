@@ -3,7 +3,7 @@
 // critical step of central differences, energy conservation of Newmark on a linear lattice, and the
 // energy of a link whirling about a pin (large rotations) for the energy-decaying scheme.
 
-#include "fracsim/app/interruption.hpp"
+#include "fracsim/base/stop_signals.hpp"
 #include "fracsim/app/simulation.hpp"
 
 #include "test_support.hpp"

@@ -3,9 +3,9 @@
 
 #include "fracsim/app/simulation.hpp"
 #include "fracsim/model/model.hpp"
-#include "fracsim/input_error.hpp"
+#include "fracsim/base/errors.hpp"
 #include "fracsim/model/input_deck.hpp"
-#include "fracsim/io/parameters.hpp"
+#include "fracsim/base/parameters.hpp"
 #include "fracsim/loads/time_function.hpp"
 
 #include <Teuchos_Array.hpp>

@@ -2,7 +2,7 @@
 
 #include "fracsim/geometry/lattice_file.hpp"
 #include "fracsim/geometry/tessellation.hpp"
-#include "fracsim/input_error.hpp"
+#include "fracsim/base/errors.hpp"
 
 #include <gtest/gtest.h>
 

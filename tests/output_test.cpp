@@ -6,7 +6,7 @@
 #include "fracsim/io/field_writer.hpp"
 #include "fracsim/io/histories.hpp"
 #include "fracsim/io/output_directory.hpp"
-#include "fracsim/io/run_times.hpp"
+#include "fracsim/base/run_times.hpp"
 #include "fracsim/parallel/partition.hpp"
 
 #include "test_support.hpp"

@@ -3,7 +3,7 @@
 
 #include "fracsim/app/simulation.hpp"
 #include "fracsim/geometry/geometry_source.hpp"
-#include "fracsim/io/parameters.hpp"
+#include "fracsim/base/parameters.hpp"
 
 #include <gtest/gtest.h>
 #include <mpi.h>

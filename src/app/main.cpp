@@ -1,6 +1,6 @@
 // fracsim: the program. Everything but MPI start-up lives in the library (runCommandLine).
 
-#include "fracsim/app/floating_point.hpp"
+#include "fracsim/base/floating_point.hpp"
 #include "fracsim/app/simulation.hpp"
 
 #include <Tpetra_Core.hpp>

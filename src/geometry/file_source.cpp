@@ -2,8 +2,8 @@
 
 #include "fracsim/geometry/geometry_source.hpp"
 #include "fracsim/geometry/lattice_file.hpp"
-#include "fracsim/io/parameters.hpp"
-#include "fracsim/registry.hpp"
+#include "fracsim/base/parameters.hpp"
+#include "fracsim/base/registry.hpp"
 
 #include <filesystem>
 

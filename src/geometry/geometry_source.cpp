@@ -1,8 +1,8 @@
 #include "fracsim/geometry/geometry_source.hpp"
 
-#include "fracsim/input_error.hpp"
-#include "fracsim/io/parameters.hpp"
-#include "fracsim/registry.hpp"
+#include "fracsim/base/errors.hpp"
+#include "fracsim/base/parameters.hpp"
+#include "fracsim/base/registry.hpp"
 
 namespace fracsim {
 

@@ -1,5 +1,5 @@
 #include "fracsim/geometry/lattice.hpp"
-#include "fracsim/physics/link_section_formulas.hpp"
+#include "fracsim/geometry/link_section.hpp"
 
 #include <cmath>
 

@@ -1,6 +1,6 @@
 #include "fracsim/geometry/lattice_file.hpp"
 
-#include "fracsim/input_error.hpp"
+#include "fracsim/base/errors.hpp"
 
 #include <algorithm>
 #include <cmath>

@@ -3,7 +3,7 @@
 
 #include "fracsim/geometry/tessellation.hpp"
 
-#include "fracsim/compressed_rows.hpp"
+#include "fracsim/base/compressed_rows.hpp"
 
 #include <CGAL/Delaunay_triangulation_2.h>
 #include <CGAL/Exact_predicates_inexact_constructions_kernel.h>

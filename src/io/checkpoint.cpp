@@ -1,6 +1,6 @@
 #include "fracsim/io/checkpoint.hpp"
 
-#include "fracsim/input_error.hpp"
+#include "fracsim/base/errors.hpp"
 
 #include <hdf5.h>
 

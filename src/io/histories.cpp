@@ -1,6 +1,6 @@
 #include "fracsim/io/histories.hpp"
 
-#include "fracsim/input_error.hpp"
+#include "fracsim/base/errors.hpp"
 
 #include <cmath>
 #include <cstdio>

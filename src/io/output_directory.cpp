@@ -1,6 +1,6 @@
 #include "fracsim/io/output_directory.hpp"
 
-#include "fracsim/input_error.hpp"
+#include "fracsim/base/errors.hpp"
 
 #include <filesystem>
 #include <system_error>

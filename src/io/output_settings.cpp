@@ -1,7 +1,7 @@
 #include "fracsim/io/output_settings.hpp"
 
-#include "fracsim/input_error.hpp"
-#include "fracsim/io/parameters.hpp"
+#include "fracsim/base/errors.hpp"
+#include "fracsim/base/parameters.hpp"
 #include "fracsim/loads/region.hpp"
 
 namespace fracsim {

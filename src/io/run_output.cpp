@@ -4,7 +4,7 @@
 #include "fracsim/io/output_settings.hpp"
 #include "fracsim/io/crack_picture.hpp"
 #include "fracsim/io/output_directory.hpp"
-#include "fracsim/io/run_times.hpp"
+#include "fracsim/base/run_times.hpp"
 
 #include <algorithm>
 #include <cstdio>

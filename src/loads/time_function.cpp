@@ -1,7 +1,7 @@
 #include "fracsim/loads/time_function.hpp"
 
-#include "fracsim/input_error.hpp"
-#include "fracsim/io/parameters.hpp"
+#include "fracsim/base/errors.hpp"
+#include "fracsim/base/parameters.hpp"
 
 #include <algorithm>
 

@@ -1,9 +1,9 @@
 #include "fracsim/model/input_deck.hpp"
 
 #include "fracsim/geometry/geometry_source.hpp"
-#include "fracsim/input_error.hpp"
+#include "fracsim/base/errors.hpp"
 #include "fracsim/io/output_settings.hpp"
-#include "fracsim/io/parameters.hpp"
+#include "fracsim/base/parameters.hpp"
 #include "fracsim/loads/conditions.hpp"
 #include "fracsim/physics/contact.hpp"
 #include "fracsim/physics/fracture.hpp"

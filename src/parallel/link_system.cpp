@@ -1,7 +1,7 @@
 #include "fracsim/parallel/link_system.hpp"
 
-#include "fracsim/compressed_rows.hpp"
-#include "fracsim/io/run_times.hpp"
+#include "fracsim/base/compressed_rows.hpp"
+#include "fracsim/base/run_times.hpp"
 #include "fracsim/parallel/contact_system.hpp"
 #include "fracsim/parallel/gather.hpp"
 

@@ -1,6 +1,6 @@
 #include "fracsim/physics/fracture.hpp"
 
-#include "fracsim/io/parameters.hpp"
+#include "fracsim/base/parameters.hpp"
 
 namespace fracsim {
 

@@ -3,9 +3,9 @@
 
 #include "fracsim/solvers/nonlinear_solver.hpp"
 
-#include "fracsim/input_error.hpp"
-#include "fracsim/io/parameters.hpp"
-#include "fracsim/io/run_times.hpp"
+#include "fracsim/base/errors.hpp"
+#include "fracsim/base/parameters.hpp"
+#include "fracsim/base/run_times.hpp"
 
 #include <NOX_Observer.hpp>
 #include <NOX_Solver_Factory.H>

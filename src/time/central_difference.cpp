@@ -1,5 +1,5 @@
-// Time Integrator/Type = Central Difference: the explicit leapfrog (docs/model.md, Time
-// integration) with the
+// Time Integrator/Type = Central Difference: the explicit leapfrog (docs/model.md, "Central
+// Difference (explicit)") with the
 // lumped mass (m, m, J):
 //   v_{n+1/2} = v_{n-1/2} + dt M^-1 (F_ext(t_n) - F_int(d_n) - C v_{n-1/2}),
 //   d_{n+1} = d_n + dt v_{n+1/2},
@@ -7,11 +7,11 @@
 // dofs follow their values; their velocity is the difference quotient. Outputs carry
 // v_n = (v_{n-1/2} + v_{n+1/2}) / 2, and the kinetic energy 1/2 v_{n-1/2}' M v_{n+1/2}.
 
-#include "fracsim/input_error.hpp"
+#include "fracsim/base/errors.hpp"
 #include "fracsim/io/checkpoint.hpp"
-#include "fracsim/io/parameters.hpp"
+#include "fracsim/base/parameters.hpp"
 #include "fracsim/parallel/link_system.hpp"
-#include "fracsim/registry.hpp"
+#include "fracsim/base/registry.hpp"
 #include "fracsim/time/dynamics.hpp"
 #include "fracsim/time/fracture_state.hpp"
 #include "fracsim/time/stepper.hpp"

@@ -1,5 +1,5 @@
-// Time Integrator/Type = Energy Decaying (docs/model.md, Time integration; after Ibrahimbegovic
-// & Mamouri 2002), written at mid-step:
+// Time Integrator/Type = Energy Decaying (docs/model.md, "Energy Decaying";
+// after Ibrahimbegovic & Mamouri 2002), written at mid-step:
 //   M (v_{n+1} - v_n) / dt + C v_{n+1/2} + F_alg = F_ext(t_{n+1/2}),
 //   d_{n+1} = d_n + dt/2 (v_{n+1} + v_n) + alpha2 dt (v_{n+1} - v_n),
 // solved by Newton on d_{n+1} (v_{n+1} follows from the second line). F_alg is the
@@ -10,9 +10,9 @@
 // force average fails to account for, F_alg . dd - dW).
 
 #include "fracsim/io/checkpoint.hpp"
-#include "fracsim/io/parameters.hpp"
+#include "fracsim/base/parameters.hpp"
 #include "fracsim/parallel/link_system.hpp"
-#include "fracsim/registry.hpp"
+#include "fracsim/base/registry.hpp"
 #include "fracsim/solvers/nonlinear_solver.hpp"
 #include "fracsim/time/dynamics.hpp"
 #include "fracsim/time/stepper.hpp"

@@ -1,6 +1,6 @@
 #include "fracsim/time/fracture_state.hpp"
 
-#include "fracsim/io/run_times.hpp"
+#include "fracsim/base/run_times.hpp"
 
 namespace fracsim {
 

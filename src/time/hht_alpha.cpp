@@ -1,8 +1,8 @@
 // Time Integrator/Type = HHT-alpha (paper eqs. 12-13): alpha in [-1/3, 0],
 // beta = (1 - alpha)^2 / 4, gamma = 1/2 - alpha.
 
-#include "fracsim/io/parameters.hpp"
-#include "fracsim/registry.hpp"
+#include "fracsim/base/parameters.hpp"
+#include "fracsim/base/registry.hpp"
 #include "newmark_family.hpp"
 
 namespace fracsim {

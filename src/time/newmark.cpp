@@ -1,8 +1,8 @@
 // Time Integrator/Type = Newmark (paper eqs. 10-11): beta = 1/4, gamma = 1/2 by default (the
 // trapezoidal rule, no numerical dissipation).
 
-#include "fracsim/io/parameters.hpp"
-#include "fracsim/registry.hpp"
+#include "fracsim/base/parameters.hpp"
+#include "fracsim/base/registry.hpp"
 #include "newmark_family.hpp"
 
 namespace fracsim {

@@ -1,14 +1,14 @@
-// Time Integrator/Type = Static: quasi-static equilibrium in load steps (docs/model.md, Static
-// analysis). Loads and prescribed displacements are evaluated at the pseudo-times t_k = k T / n
+// Time Integrator/Type = Static: quasi-static equilibrium in load steps (docs/model.md,
+// "Static"). Loads and prescribed displacements are evaluated at the pseudo-times t_k = k T / n
 // of the n = Load Steps increments up to T = Final Time; each step is solved by Newton from the
 // previous equilibrium.
 
 #include "fracsim/geometry/lattice.hpp"
-#include "fracsim/input_error.hpp"
-#include "fracsim/io/parameters.hpp"
+#include "fracsim/base/errors.hpp"
+#include "fracsim/base/parameters.hpp"
 #include "fracsim/loads/conditions.hpp"
 #include "fracsim/parallel/link_system.hpp"
-#include "fracsim/registry.hpp"
+#include "fracsim/base/registry.hpp"
 #include "fracsim/solvers/nonlinear_solver.hpp"
 #include "fracsim/solvers/static_problem.hpp"
 #include "fracsim/time/fracture_state.hpp"

@@ -1,8 +1,8 @@
 #include "fracsim/time/time_settings.hpp"
 
-#include "fracsim/input_error.hpp"
-#include "fracsim/io/parameters.hpp"
-#include "fracsim/registry.hpp"
+#include "fracsim/base/errors.hpp"
+#include "fracsim/base/parameters.hpp"
+#include "fracsim/base/registry.hpp"
 #include "fracsim/time/stepper.hpp"
 
 #include <sstream>

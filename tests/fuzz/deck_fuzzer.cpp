@@ -2,7 +2,7 @@
 // throw InputError (a message for the user); any other exception, a crash or a sanitizer report
 // is a bug.
 
-#include "fracsim/input_error.hpp"
+#include "fracsim/base/errors.hpp"
 #include "fracsim/model/input_deck.hpp"
 
 #include <cstddef>

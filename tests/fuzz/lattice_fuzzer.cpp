@@ -3,7 +3,7 @@
 // line; any other exception, a crash or a sanitizer report is a bug.
 
 #include "fracsim/geometry/lattice_file.hpp"
-#include "fracsim/input_error.hpp"
+#include "fracsim/base/errors.hpp"
 
 #include <unistd.h>
 

@@ -11,7 +11,7 @@
 #include "fracsim/geometry/lattice.hpp"
 #include "fracsim/parallel/tpetra_types.hpp"
 #include "fracsim/physics/contact.hpp"
-#include "fracsim/physics/link_section_formulas.hpp"
+#include "fracsim/geometry/link_section.hpp"
 #include "fracsim/physics/material.hpp"
 #include "fracsim/physics/reissner_link.hpp"
 

@@ -1,5 +1,5 @@
 #pragma once
-// What every dynamic scheme shares (docs/model.md, Time integration): the lumped mass (m, m, J),
+// What every dynamic scheme shares (docs/model.md, "Time integration"): the lumped mass (m, m, J),
 // the loads and prescribed motions on the owned dofs, Rayleigh damping C = a0 M + a1 K0, and the
 // critical step of central differences.
 

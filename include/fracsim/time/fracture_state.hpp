@@ -1,6 +1,6 @@
 #pragma once
 // Which links are broken, since when, and the energy they took with them (docs/model.md,
-// Fracture), shared by every scheme of a run.
+// "Fracture"), shared by every scheme of a run.
 
 #include "fracsim/parallel/link_system.hpp"
 #include "fracsim/physics/fracture.hpp"

@@ -1,4 +1,4 @@
-#include "fracsim/app/interruption.hpp"
+#include "fracsim/base/stop_signals.hpp"
 
 #include <csignal>
 #include <sstream>

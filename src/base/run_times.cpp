@@ -1,4 +1,4 @@
-#include "fracsim/io/run_times.hpp"
+#include "fracsim/base/run_times.hpp"
 
 #include <Kokkos_Core.hpp>
 

@@ -1,6 +1,6 @@
-#include "fracsim/io/parameters.hpp"
+#include "fracsim/base/parameters.hpp"
 
-#include "fracsim/input_error.hpp"
+#include "fracsim/base/errors.hpp"
 
 #include <Teuchos_Array.hpp>
 #include <Teuchos_ParameterEntryValidator.hpp>
