@@ -3,7 +3,6 @@
 // critical step of central differences, energy conservation of Newmark on a linear lattice, and the
 // energy of a link whirling about a pin (large rotations) for the energy-decaying scheme.
 
-
 #include "fracsim/base/stop_signals.hpp"
 #include "fracsim/app/simulation.hpp"
 
@@ -19,19 +18,10 @@
 #include <functional>
 #include <sstream>
 
-
 namespace fs = std::filesystem;
 using namespace fracsim::testing;
 
 namespace {
-
-/// A scratch folder per test and per process.
-fs::path scratch(const std::string& name) { return dynamicsScratch(name); }
-
-/// Runs deck text in `dir`; returns the exit status, and the error message in `message`.
-int run(const fs::path& dir, const std::string& deck, std::string* message = nullptr) {
-  return runTwoNodeDeck(dir, deck, message);
-}
 
 /// u_n of each scheme's recurrence for m u'' + k u = 0, u_0 = 0, v_0 = V, written out from the
 /// schemes' definitions (docs/model.md, "Time integration"), independently of fracsim.
@@ -188,7 +178,7 @@ TEST_P(OscillatorTest, HistoryEqualsTheSchemesRecurrence) {
   const auto& [scheme, wdt] = GetParam();
   const double w = std::sqrt(kStiffness / kMass), dt = wdt / w;
   const int steps = 60;
-  const fs::path dir = scratch("oscillator_" + std::to_string(static_cast<int>(wdt * 10)) + "_" +
+  const fs::path dir = dynamicsScratch("oscillator_" + std::to_string(static_cast<int>(wdt * 10)) + "_" +
                                scheme.substr(0, 3));
   writeTwoNodes(dir, kMass, 1.0, 0.01);
   std::string integrator =
@@ -200,7 +190,7 @@ TEST_P(OscillatorTest, HistoryEqualsTheSchemesRecurrence) {
   if (scheme == "HHT-alpha")
     integrator += "    <ParameterList name=\"HHT-alpha\"><Parameter name=\"alpha\" type=\"double\" "
                   "value=\"-0.2\"/></ParameterList>\n";
-  ASSERT_EQ(run(dir, twoNodeDeck(kOscillatorConditions, integrator, dt, steps * dt)), 0);
+  ASSERT_EQ(runTwoNodeDeck(dir, twoNodeDeck(kOscillatorConditions, integrator, dt, steps * dt)), 0);
   const auto rows = readCsv(dir / "results" / "tracked.csv");
   ASSERT_EQ(rows.size(), static_cast<std::size_t>(steps + 1));
   const auto reference =
@@ -245,12 +235,12 @@ INSTANTIATE_TEST_SUITE_P(Schemes, OscillatorTest,
 
 TEST(CentralDifference, StableJustBelowTheCriticalStepAndRefusedJustAbove) {
   const double w = std::sqrt(kStiffness / kMass), critical = 2.0 / w;
-  const fs::path dir = scratch("critical");
+  const fs::path dir = dynamicsScratch("critical");
   writeTwoNodes(dir, kMass, 1.0, 0.01);
   const std::string type =
       "    <Parameter name=\"Type\" type=\"string\" value=\"Central Difference\"/>\n";
   ASSERT_EQ(
-      run(dir, twoNodeDeck(kOscillatorConditions, type, 0.99 * critical, 2000 * 0.99 * critical)),
+      runTwoNodeDeck(dir, twoNodeDeck(kOscillatorConditions, type, 0.99 * critical, 2000 * 0.99 * critical)),
       0);
   double largest = 0.0;
   for (const auto& row : readCsv(dir / "results" / "tracked.csv"))
@@ -259,7 +249,7 @@ TEST(CentralDifference, StableJustBelowTheCriticalStepAndRefusedJustAbove) {
   EXPECT_LT(largest, 20.0 * kVelocity / w);
   std::string message;
   EXPECT_NE(
-      run(dir, twoNodeDeck(kOscillatorConditions, type, 1.01 * critical, 100 * critical), &message),
+      runTwoNodeDeck(dir, twoNodeDeck(kOscillatorConditions, type, 1.01 * critical, 100 * critical), &message),
       0);
   EXPECT_NE(message.find("fracsim/Time Integrator/Time Step"), std::string::npos) << message;
   EXPECT_NE(message.find("exceeds the critical step"), std::string::npos) << message;
@@ -272,13 +262,12 @@ TEST(CentralDifference, StableJustBelowTheCriticalStepAndRefusedJustAbove) {
 
 namespace {
 
-
 /// The link whirling about a pinned node: node 0 pinned (u, v), node 1 launched sideways at
 /// 30 m/s on a 1 cm link: it turns by several radians while stretching and bending.
 std::vector<std::vector<double>> whirl(const std::string& integrator, const std::string& name) {
-  const fs::path dir = scratch("whirl_" + name);
+  const fs::path dir = dynamicsScratch("whirl_" + name);
   writeTwoNodes(dir, 0.02, 1e-7, 0.002);
-  EXPECT_EQ(run(dir, twoNodeDeck(kWhirlConditions, integrator, 2e-6, 4e-3)), 0);
+  EXPECT_EQ(runTwoNodeDeck(dir, twoNodeDeck(kWhirlConditions, integrator, 2e-6, 4e-3)), 0);
   return readCsv(dir / "results" / "energy.csv");
 }
 
@@ -351,7 +340,7 @@ TEST(EnergyDecaying, WhatHhtAndTheForceAveragedVariantDoOnTheWhirl) {
 TEST(Newmark, TrapezoidalRuleConservesTheEnergyOfALinearLattice) {
   // The small Voronoi deck of the input tests, set vibrating by a kick of 1 micrometre/s on one
   // cell: strains of order v / c ~ 3e-10, where the links are linear to better than 1e-9.
-  const fs::path dir = scratch("newmark_lattice");
+  const fs::path dir = dynamicsScratch("newmark_lattice");
   std::ifstream in(std::string(FRACSIM_TEST_DATA) + "/small_deck.xml");
   std::stringstream text;
   text << in.rdbuf();
@@ -371,7 +360,7 @@ TEST(Newmark, TrapezoidalRuleConservesTheEnergyOfALinearLattice) {
   replace("value=\"1.0e-5\"/>", "value=\"2.0e-4\"/>");
   replace("<Parameter name=\"Interval\" type=\"int\" value=\"10\"/>",
           "<Parameter name=\"Interval\" type=\"int\" value=\"1\"/>");
-  ASSERT_EQ(run(dir, deck), 0);
+  ASSERT_EQ(runTwoNodeDeck(dir, deck), 0);
   const auto rows = readCsv(dir / "results" / "small" / "energy.csv");
   ASSERT_EQ(rows.size(), 201u);
   const double initial = rows[0][1] + rows[0][2];
@@ -388,7 +377,7 @@ TEST(EnergyDecaying, DampsTheHighModeAndKeepsTheLowOne) {
   // A two-dof axial chain: node 0 clamped, a light node 1 (1 g) and a heavy node 2 (1 kg)
   // sliding along x, both links of stiffness k. Its modes are far apart (omega_high / omega_low
   // ~ 45); both are excited, and dt puts omega_low dt = 0.02 and omega_high dt ~ 0.9.
-  const fs::path dir = scratch("two_modes");
+  const fs::path dir = dynamicsScratch("two_modes");
   const double k = kStiffness, m1 = 1e-3, m2 = 1.0;
   std::ofstream(dir / "nodes.csv")
       << "id,x,y,mass,inertia\n0,0,0,1,1\n1,0.01,0," << m1 << ",1\n2,0.02,0," << m2 << ",1\n";
@@ -424,7 +413,7 @@ TEST(EnergyDecaying, DampsTheHighModeAndKeepsTheLowOne) {
                   "    <Parameter name=\"Type\" type=\"string\" value=\"Energy Decaying\"/>\n", dt,
                   10 * 2 * M_PI / wLow);
   deck.replace(deck.rfind("value=\"{1}\""), 11, "value=\"{1, 2}\""); // the tracked nodes
-  ASSERT_EQ(run(dir, deck), 0);
+  ASSERT_EQ(runTwoNodeDeck(dir, deck), 0);
   const auto rows = readCsv(dir / "results" / "tracked.csv"); // time,node,u,v,psi per node
   // Modal coordinates from u = low q_l + high q_h: solve the 2 x 2 system at every step.
   std::vector<double> lowMode, highMode;
@@ -461,14 +450,14 @@ TEST(Rayleigh, MassDampingFollowsTheDampedRecurrenceAndIsBooked) {
   // trapezoidal rule at omega dt = 0.1, against m a + c v + k u = 0 stepped by the same rule.
   const double w = std::sqrt(kStiffness / kMass), dt = 0.1 / w, a0 = 0.2 * w, c = a0 * kMass;
   const int steps = 100;
-  const fs::path dir = scratch("rayleigh");
+  const fs::path dir = dynamicsScratch("rayleigh");
   writeTwoNodes(dir, kMass, 1.0, 0.01);
   std::ostringstream integrator;
   integrator.precision(17);
   integrator << "    <Parameter name=\"Type\" type=\"string\" value=\"Newmark\"/>\n"
              << "    <Parameter name=\"Rayleigh Mass Coefficient\" type=\"double\" value=\"" << a0
              << "\"/>\n";
-  ASSERT_EQ(run(dir, twoNodeDeck(kOscillatorConditions, integrator.str(), dt, steps * dt)), 0);
+  ASSERT_EQ(runTwoNodeDeck(dir, twoNodeDeck(kOscillatorConditions, integrator.str(), dt, steps * dt)), 0);
   const auto rows = readCsv(dir / "results" / "tracked.csv");
   double u = 0.0, v = kVelocity, a = -c * kVelocity / kMass, worst = 0.0;
   for (int n = 1; n <= steps; ++n) {

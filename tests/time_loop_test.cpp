@@ -2,7 +2,6 @@
 // (a step whose Newton solve does not converge is halved), and a stop request ending a run
 // after its step with the state written.
 
-
 #include "fracsim/base/stop_signals.hpp"
 #include "fracsim/app/simulation.hpp"
 
@@ -18,21 +17,8 @@
 #include <functional>
 #include <sstream>
 
-
 namespace fs = std::filesystem;
 using namespace fracsim::testing;
-
-namespace {
-
-/// A scratch folder per test and per process.
-fs::path scratch(const std::string& name) { return dynamicsScratch(name); }
-
-/// Runs deck text in `dir`; returns the exit status, and the error message in `message`.
-int run(const fs::path& dir, const std::string& deck, std::string* message = nullptr) {
-  return runTwoNodeDeck(dir, deck, message);
-}
-
-} // namespace
 
 namespace {
 
@@ -45,7 +31,7 @@ struct CutRun {
 };
 CutRun whirlWithCuts(const std::string& name, double dt, int iterations, int cuts,
                      const std::string& scheme = "Newmark") {
-  const fs::path dir = scratch("cuts_" + name);
+  const fs::path dir = dynamicsScratch("cuts_" + name);
   writeTwoNodes(dir, 0.02, 1e-7, 0.002);
   const std::string integrator =
       "    <Parameter name=\"Type\" type=\"string\" value=\"" + scheme +
@@ -56,7 +42,7 @@ CutRun whirlWithCuts(const std::string& name, double dt, int iterations, int cut
       "    <Parameter name=\"Maximum Step Cuts\" type=\"int\" value=\"" +
       std::to_string(cuts) + "\"/>\n";
   CutRun result;
-  result.status = run(dir, twoNodeDeck(kWhirlConditions, integrator, dt, 40 * dt), &result.message);
+  result.status = runTwoNodeDeck(dir, twoNodeDeck(kWhirlConditions, integrator, dt, 40 * dt), &result.message);
   const fs::path folder = dir / (result.status == 0 ? "results" : "results.failed");
   result.energy = readCsv(folder / "energy.csv");
   return result;
@@ -110,12 +96,12 @@ TEST(StepCutting, EnergyDecayingCutsTooAndItsEnergyStillDecays) {
 TEST(Interruption, AStopRequestEndsTheRunAfterTheStepWithItsStateWritten) {
   // What SIGINT does to the program: the loop stops after the step it is in, writes that state
   // (step 1, off the output interval of 1 here, so already written once and not twice).
-  const fs::path dir = scratch("interrupted");
+  const fs::path dir = dynamicsScratch("interrupted");
   writeTwoNodes(dir, kMass, 1.0, 0.01);
   const std::string type = "    <Parameter name=\"Type\" type=\"string\" value=\"Newmark\"/>\n";
   fracsim::requestStop(SIGINT);
   std::string message;
-  const int status = run(dir, twoNodeDeck(kOscillatorConditions, type, 1e-6, 1e-4), &message);
+  const int status = runTwoNodeDeck(dir, twoNodeDeck(kOscillatorConditions, type, 1e-6, 1e-4), &message);
   fracsim::clearStopRequest();
   EXPECT_NE(status, 0);
   EXPECT_NE(message.find("Newmark: stopped by SIGINT after step 1 of 100 (t = 1e-06 s)"),

@@ -166,8 +166,6 @@ public:
   }
 
   void readSettings(const Teuchos::ParameterList& timeIntegrator) override {
-    timeStep_ = timeIntegrator.get<double>("Time Step");
-    finalTime_ = timeIntegrator.get<double>("Final Time");
     timeStepFraction_ = timeIntegrator.sublist("Central Difference").get<double>("Time Step Fraction");
   }
 
@@ -184,7 +182,7 @@ public:
     state_ = &state;
     dynamics_ = std::make_unique<Dynamics>(run, state);
     const double critical = dynamics_->criticalTimeStep();
-    double dt = timeStepFraction_ > 0.0 ? timeStepFraction_ * critical : timeStep_;
+    double dt = timeStepFraction_ > 0.0 ? timeStepFraction_ * critical : run.time.timeStep;
     if (dt > critical) {
       std::ostringstream message;
       message.precision(6);
@@ -194,8 +192,8 @@ public:
               << critical << " s or set Central Difference/Time Step Fraction";
       throw InputError(message.str());
     }
-    const int steps = Dynamics::stepsFor(finalTime_, dt);
-    dt_ = finalTime_ / steps;
+    const int steps = Dynamics::stepsFor(run.time.finalTime, dt);
+    dt_ = run.time.finalTime / steps;
     if (run.system.comm()->getRank() == 0)
       run.log << "fracsim: central difference, " << steps << " steps of " << dt_
               << " s (critical step " << critical << " s)\n";
@@ -410,7 +408,7 @@ private:
     return global;
   }
 
-  double timeStep_ = 0.0, finalTime_ = 0.0, timeStepFraction_ = 0.0; ///< the deck's settings
+  double timeStepFraction_ = 0.0; ///< Central Difference/Time Step Fraction
   RunContext* run_ = nullptr;
   MotionState* state_ = nullptr;
   std::unique_ptr<Dynamics> dynamics_;

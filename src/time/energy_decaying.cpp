@@ -106,8 +106,6 @@ public:
   }
 
   void readSettings(const Teuchos::ParameterList& timeIntegrator) override {
-    timeStep_ = timeIntegrator.get<double>("Time Step");
-    finalTime_ = timeIntegrator.get<double>("Final Time");
     const auto& list = timeIntegrator.sublist("Energy Decaying");
     alpha1_ = list.get<double>("alpha1");
     alpha2_ = list.get<double>("alpha2");
@@ -127,8 +125,8 @@ public:
     run_ = &run;
     state_ = &state;
     dynamics_ = std::make_unique<Dynamics>(run, state);
-    const int steps = Dynamics::stepsFor(finalTime_, timeStep_);
-    dt_ = finalTime_ / steps;
+    const int steps = Dynamics::stepsFor(run.time.finalTime, run.time.timeStep);
+    dt_ = run.time.finalTime / steps;
     solver_ = std::make_unique<NonlinearSolver>(
         run.system, run.time.solver, Jacobian::MassDominated, dynamics_->constrained());
     const auto& map = run.system.ownedMap();
@@ -226,7 +224,7 @@ public:
   }
 
 private:
-  double timeStep_ = 0.0, finalTime_ = 0.0, alpha1_ = 0.0, alpha2_ = 0.0; ///< the deck's
+  double alpha1_ = 0.0, alpha2_ = 0.0; ///< the deck's settings
   std::string internalForceName_;
   bool stressAveraged_ = true;
   RunContext* run_ = nullptr;

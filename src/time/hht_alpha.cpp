@@ -23,7 +23,6 @@ public:
   }
 
   void readSettings(const Teuchos::ParameterList& timeIntegrator) override {
-    readSharedSettings(timeIntegrator);
     const double alpha = timeIntegrator.sublist("HHT-alpha").get<double>("alpha");
     coefficients_ = {alpha, 0.25 * (1.0 - alpha) * (1.0 - alpha), 0.5 - alpha};
   }

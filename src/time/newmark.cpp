@@ -24,7 +24,6 @@ public:
   }
 
   void readSettings(const Teuchos::ParameterList& timeIntegrator) override {
-    readSharedSettings(timeIntegrator);
     const auto& list = timeIntegrator.sublist("Newmark");
     coefficients_ = {0.0, list.get<double>("beta"), list.get<double>("gamma")};
   }

@@ -82,11 +82,6 @@ NewmarkFamily::NewmarkFamily(std::string name) : name_(std::move(name)) {}
 
 NewmarkFamily::~NewmarkFamily() = default;
 
-void NewmarkFamily::readSharedSettings(const Teuchos::ParameterList& timeIntegrator) {
-  timeStep_ = timeIntegrator.get<double>("Time Step");
-  finalTime_ = timeIntegrator.get<double>("Final Time");
-}
-
 StepperTraits NewmarkFamily::traits() const {
   StepperTraits traits;
   traits.name = name_;
@@ -99,8 +94,8 @@ StepPlan NewmarkFamily::initialize(RunContext& run, MotionState& state) {
   run_ = &run;
   state_ = &state;
   dynamics_ = std::make_unique<Dynamics>(run, state);
-  const int steps = Dynamics::stepsFor(finalTime_, timeStep_);
-  dt_ = finalTime_ / steps;
+  const int steps = Dynamics::stepsFor(run.time.finalTime, run.time.timeStep);
+  dt_ = run.time.finalTime / steps;
   solver_ = std::make_unique<NonlinearSolver>(run.system, run.time.solver, Jacobian::MassDominated,
                                               dynamics_->constrained());
   const auto& map = run.system.ownedMap();

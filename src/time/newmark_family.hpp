@@ -41,13 +41,10 @@ public:
   void finish(std::ostream& log, int steps, int cutSteps) const override;
 
 protected:
-  /// Reads the shared settings; the derived class then sets coefficients_.
-  void readSharedSettings(const Teuchos::ParameterList& timeIntegrator);
-  NewmarkCoefficients coefficients_;
+  NewmarkCoefficients coefficients_; ///< set by the derived class's readSettings()
 
 private:
   std::string name_;
-  double timeStep_ = 0.0, finalTime_ = 0.0;
   RunContext* run_ = nullptr;
   MotionState* state_ = nullptr;
   std::unique_ptr<Dynamics> dynamics_;

@@ -39,7 +39,6 @@ public:
 
   void readSettings(const Teuchos::ParameterList& timeIntegrator) override {
     steps_ = timeIntegrator.sublist("Static").get<int>("Load Steps");
-    finalTime_ = timeIntegrator.get<double>("Final Time");
   }
 
   StepperTraits traits() const override {
@@ -55,6 +54,7 @@ public:
   StepPlan initialize(RunContext& run, MotionState& state) override {
     run_ = &run;
     state_ = &state;
+    finalTime_ = run.time.finalTime;
     state.atRest = true;
     const int numNodes = run.lattice.numNodes();
     constrained_ = constrainedDofs(run.conditions, numNodes);
