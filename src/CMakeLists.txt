@@ -25,6 +25,7 @@ add_library(fracsim_core SHARED
   loads/conditions.cpp
   loads/region.cpp
   loads/time_function.cpp
+  parallel/communicator.cpp
   parallel/contact_system.cpp
   parallel/link_system.cpp
   parallel/partition.cpp

@@ -3,6 +3,7 @@
 #include "fracsim/input_error.hpp"
 #include "fracsim/io/parameters.hpp"
 #include "fracsim/loads/region.hpp"
+#include "fracsim/parallel/dof_numbering.hpp"
 
 #include <algorithm>
 #include <sstream>
@@ -167,11 +168,9 @@ OwnedConditions::OwnedConditions(const Conditions& conditions, const std::vector
         for (int dof = 0; dof < 3; ++dof)
           if (dirichlet[k].dofs[dof])
             rowTerm[3 * ownedRow[node] + dof] = {static_cast<int>(k), dirichlet[k].displacement};
-  for (std::size_t row = 0; row < rowTerm.size(); ++row)
-    if (rowTerm[row].condition >= 0) {
-      constrainedRows_.push_back(static_cast<int>(row));
-      prescribedTerms_.push_back(rowTerm[row]);
-    }
+  constrainedRows_ = ownedConstrainedRows(constrainedDofs(conditions, numNodes), ownedNodes);
+  for (int row : constrainedRows_)
+    prescribedTerms_.push_back(rowTerm[static_cast<std::size_t>(row)]);
 }
 
 std::vector<double> OwnedConditions::loadShares(double t) const {

@@ -1,11 +1,11 @@
 #include "fracsim/parallel/contact_system.hpp"
 
+#include "fracsim/parallel/communicator.hpp"
 #include "fracsim/parallel/gather.hpp"
 #include "fracsim/parallel/link_system.hpp"
 #include "fracsim/physics/polygon_contact.hpp"
 
 #include <Teuchos_CommHelpers.hpp>
-#include <Teuchos_DefaultMpiComm.hpp>
 #include <Teuchos_OrdinalTraits.hpp>
 #include <mpi.h>
 
@@ -441,9 +441,7 @@ void ContactSystem::committedSlips(std::vector<std::uint64_t>& pairs,
     localPairs.push_back(pair);
     localSlips.push_back(slip);
   }
-  const auto mpi =
-      Teuchos::rcp_dynamic_cast<const Teuchos::MpiComm<int>>(ownedMap_->getComm(), true);
-  const MPI_Comm comm = *mpi->getRawMpiComm();
+  const MPI_Comm comm = rawMpiComm(*ownedMap_->getComm());
   const auto allPairs = allGatherConcatenated(localPairs, comm);
   const auto allSlips = allGatherConcatenated(localSlips, comm);
   std::vector<std::size_t> order(allPairs.size());

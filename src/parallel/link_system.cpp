@@ -2,7 +2,9 @@
 
 #include "fracsim/compressed_rows.hpp"
 #include "fracsim/io/run_times.hpp"
+#include "fracsim/parallel/communicator.hpp"
 #include "fracsim/parallel/contact_system.hpp"
+#include "fracsim/parallel/dof_numbering.hpp"
 #include "fracsim/parallel/gather.hpp"
 
 #include "fracsim/physics/energy_consistent_link.hpp"
@@ -11,7 +13,6 @@
 
 #include <Sacado.hpp>
 
-#include <Teuchos_DefaultMpiComm.hpp>
 #include <Teuchos_OrdinalTraits.hpp>
 
 #include <algorithm>
@@ -25,16 +26,11 @@ Teuchos::RCP<const Map> dofMap(const std::vector<int>& nodes,
   // When the ranks' nodes are consecutive blocks in rank order (always on one rank), the map is
   // Tpetra's contiguous one, which stores no list of ids and no global-to-local table (16 bytes
   // per dof otherwise).
-  const long long count = static_cast<long long>(nodes.size());
   bool consecutive = true;
   for (std::size_t i = 1; i < nodes.size() && consecutive; ++i)
     consecutive = nodes[i] == nodes[i - 1] + 1;
-  long long before = 0;
-  const MPI_Comm mpi =
-      *Teuchos::rcp_dynamic_cast<const Teuchos::MpiComm<int>>(comm, true)->getRawMpiComm();
-  MPI_Exscan(&count, &before, 1, MPI_LONG_LONG, MPI_SUM, mpi);
-  if (comm->getRank() == 0)
-    before = 0;
+  const MPI_Comm mpi = rawMpiComm(*comm);
+  const long long before = sumOverLowerRanks(static_cast<long long>(nodes.size()), mpi);
   int blocks = consecutive && (nodes.empty() || nodes.front() == before) ? 1 : 0;
   MPI_Allreduce(MPI_IN_PLACE, &blocks, 1, MPI_INT, MPI_MIN, mpi);
   const auto invalid = Teuchos::OrdinalTraits<Tpetra::global_size_t>::invalid();
@@ -263,15 +259,6 @@ std::vector<double> LinkSystem::gatherGlobal(const Vector& owned) const {
   return global;
 }
 
-namespace {
-
-/// The global dof of owned row `row`.
-std::size_t globalDofOfRow(const std::vector<int>& ownedNodes, int row) {
-  return 3 * static_cast<std::size_t>(ownedNodes[static_cast<std::size_t>(row / 3)]) + row % 3;
-}
-
-} // namespace
-
 std::vector<double> LinkSystem::scatterOwnedRows(const std::vector<double>& global,
                                                  const std::vector<int>& rows) const {
   std::vector<double> values(rows.size());
@@ -388,14 +375,10 @@ void LinkSystem::setConstrainedDofs(const std::vector<char>& constrained, double
   constrainedDiagonal_ = diagonal;
   tangentOffsetsValid_ = false;
   auto host = Kokkos::create_mirror_view(dofConstrained_);
-  std::vector<int> ownedRows;
   for (std::size_t i = 0; i < localNodes_.size(); ++i)
-    for (int d = 0; d < 3; ++d) {
-      const int flag = constrained[3 * static_cast<std::size_t>(localNodes_[i]) + d] ? 1 : 0;
-      host(3 * i + d) = flag;
-      if (flag && static_cast<int>(i) < numOwnedNodes_)
-        ownedRows.push_back(static_cast<int>(3 * i + d));
-    }
+    for (int d = 0; d < 3; ++d)
+      host(3 * i + d) = constrained[globalDof(localNodes_[i], d)] ? 1 : 0;
+  const std::vector<int> ownedRows = ownedConstrainedRows(constrained, ownedNodes_);
   Kokkos::deep_copy(dofConstrained_, host);
   if (contact_)
     contact_->setConstrainedDofs(constrained);
@@ -525,7 +508,7 @@ Kokkos::View<const HalfAngle*, DeviceType> LinkSystem::nodeHalfAngles(const Gath
 }
 
 MPI_Comm LinkSystem::mpiComm() const {
-  return *Teuchos::rcp_dynamic_cast<const Teuchos::MpiComm<int>>(comm_, true)->getRawMpiComm();
+  return rawMpiComm(*comm_);
 }
 
 double LinkSystem::explicitLinkForces(const Vector& d, Vector& force, int* failing) const {

@@ -6,6 +6,7 @@
 #include "fracsim/input_error.hpp"
 #include "fracsim/io/parameters.hpp"
 #include "fracsim/io/run_times.hpp"
+#include "fracsim/parallel/dof_numbering.hpp"
 #include "fracsim/time/integrator.hpp"
 
 #include <NOX_Observer.hpp>
@@ -316,13 +317,7 @@ NonlinearSolver::NonlinearSolver(LinkSystem& system, const Teuchos::ParameterLis
 NonlinearSolver::~NonlinearSolver() = default;
 
 void NonlinearSolver::setConstrainedDofs(const std::vector<char>& constrained) {
-  std::vector<int> rows;
-  const auto& nodes = impl_->system.ownedNodes();
-  for (std::size_t i = 0; i < nodes.size(); ++i)
-    for (int d = 0; d < 3; ++d)
-      if (constrained[3 * static_cast<std::size_t>(nodes[i]) + d])
-        rows.push_back(static_cast<int>(3 * i + d));
-  impl_->model->setConstrainedRows(std::move(rows));
+  impl_->model->setConstrainedRows(ownedConstrainedRows(constrained, impl_->system.ownedNodes()));
 }
 
 SolveReport NonlinearSolver::solve(NonlinearProblem& problem, Vector& x, const Vector& prescribed) {
