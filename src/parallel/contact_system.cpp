@@ -1,12 +1,11 @@
 #include "fracsim/parallel/contact_system.hpp"
 
 #include "fracsim/parallel/communicator.hpp"
+#include "fracsim/parallel/dof_layout.hpp"
 #include "fracsim/parallel/gather.hpp"
-#include "fracsim/parallel/link_system.hpp"
 #include "fracsim/physics/polygon_contact.hpp"
 
 #include <Teuchos_CommHelpers.hpp>
-#include <Teuchos_OrdinalTraits.hpp>
 #include <mpi.h>
 
 #include <algorithm>

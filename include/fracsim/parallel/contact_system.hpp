@@ -1,5 +1,5 @@
 #pragma once
-// Contact between unlinked cells over MPI ranks (MODEL.md section 4, law in
+// Contact between unlinked cells over MPI ranks (docs/model.md, law in
 // physics/polygon_contact.hpp).
 //
 // Only cells with a free face can touch a cell they are not linked to: cells on the lattice's

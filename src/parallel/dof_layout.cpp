@@ -1,0 +1,153 @@
+#include "fracsim/parallel/dof_layout.hpp"
+
+#include "fracsim/parallel/communicator.hpp"
+#include "fracsim/parallel/dof_numbering.hpp"
+
+#include <Teuchos_OrdinalTraits.hpp>
+
+namespace fracsim {
+
+Teuchos::RCP<const Map> dofMap(const std::vector<int>& nodes,
+                               const Teuchos::RCP<const Comm>& comm) {
+  // When the ranks' nodes are consecutive blocks in rank order (always on one rank), the map is
+  // Tpetra's contiguous one, which stores no list of ids and no global-to-local table (16 bytes
+  // per dof otherwise).
+  bool consecutive = true;
+  for (std::size_t i = 1; i < nodes.size() && consecutive; ++i)
+    consecutive = nodes[i] == nodes[i - 1] + 1;
+  const MPI_Comm mpi = rawMpiComm(*comm);
+  const long long before = sumOverLowerRanks(static_cast<long long>(nodes.size()), mpi);
+  int blocks = consecutive && (nodes.empty() || nodes.front() == before) ? 1 : 0;
+  MPI_Allreduce(MPI_IN_PLACE, &blocks, 1, MPI_INT, MPI_MIN, mpi);
+  const auto invalid = Teuchos::OrdinalTraits<Tpetra::global_size_t>::invalid();
+  if (blocks == 1)
+    return Teuchos::rcp(new Map(invalid, 3 * nodes.size(), 0, comm));
+  std::vector<GlobalOrdinal> dofs;
+  dofs.reserve(3 * nodes.size());
+  for (int node : nodes)
+    for (int component = 0; component < 3; ++component)
+      dofs.push_back(static_cast<GlobalOrdinal>(globalDof(node, component)));
+  return Teuchos::rcp(new Map(invalid, Teuchos::ArrayView<const GlobalOrdinal>(dofs), 0, comm));
+}
+
+DofLayout::DofLayout(const std::vector<int>& owner, const std::vector<int>& ghosts,
+                     const Teuchos::RCP<const Comm>& comm)
+    : comm_(comm), mpiComm_(rawMpiComm(*comm)), numGlobalNodes_(owner.size()) {
+  const int rank = comm->getRank();
+  for (std::size_t n = 0; n < owner.size(); ++n)
+    if (owner[n] == rank)
+      ownedNodes_.push_back(static_cast<int>(n));
+  // Held for the whole run: no growth slack (up to half of the list).
+  ownedNodes_.shrink_to_fit();
+  localNodes_ = ownedNodes_;
+  localNodes_.insert(localNodes_.end(), ghosts.begin(), ghosts.end());
+  localIndex_.assign(numGlobalNodes_, -1);
+  for (std::size_t i = 0; i < localNodes_.size(); ++i)
+    localIndex_[static_cast<std::size_t>(localNodes_[i])] = static_cast<int>(i);
+  ownedMap_ = dofMap(ownedNodes_, comm);
+  buildOverlap();
+}
+
+void DofLayout::addGhosts(const std::vector<int>& nodes) {
+  for (int node : nodes)
+    if (localIndex_[static_cast<std::size_t>(node)] < 0) {
+      localIndex_[static_cast<std::size_t>(node)] = static_cast<int>(localNodes_.size());
+      localNodes_.push_back(node);
+    }
+  buildOverlap();
+}
+
+void DofLayout::buildOverlap() {
+  long long ghosts = static_cast<long long>(localNodes_.size() - ownedNodes_.size());
+  MPI_Allreduce(MPI_IN_PLACE, &ghosts, 1, MPI_LONG_LONG, MPI_SUM, mpiComm_);
+  if (ghosts == 0) {
+    overlapMap_ = ownedMap_;
+    importer_ = Teuchos::null;
+  } else {
+    overlapMap_ = dofMap(localNodes_, comm_);
+    importer_ = Teuchos::rcp(new Import(ownedMap_, overlapMap_));
+  }
+  overlapCurrent_ = Teuchos::null; // made again on first use
+  overlapPrevious_ = Teuchos::null;
+  ghostDisplacement_ = Teuchos::null;
+  ghostImporter_ = Teuchos::null;
+  overlapOther_ = Teuchos::null;
+}
+
+Vector DofLayout::stateDisplacement() {
+  if (importer_ == Teuchos::null)
+    return Vector(ownedMap_);
+  overlapCurrent_ = Teuchos::rcp(new Vector(overlapMap_));
+  const std::vector<int> ghosts(localNodes_.begin() + numOwnedNodes(), localNodes_.end());
+  const auto ghostMap = dofMap(ghosts, comm_);
+  ghostDisplacement_ = Teuchos::rcp(new Vector(*overlapCurrent_, ghostMap, 3 * numOwnedNodes()));
+  ghostImporter_ = Teuchos::rcp(new Import(ownedMap_, ghostMap));
+  return Vector(*overlapCurrent_, ownedMap_, 0);
+}
+
+namespace {
+
+/// The dofs of a vector as one contiguous array.
+auto dofValues(const Vector& v) {
+  return Kokkos::subview(v.getLocalViewDevice(Tpetra::Access::ReadOnly), Kokkos::ALL(), 0);
+}
+
+} // namespace
+
+DofLayout::Gathered DofLayout::gather(const Vector& d, Slot slot) const {
+  if (importer_ == Teuchos::null)
+    return dofValues(d);
+  Teuchos::RCP<Vector>* target = slot == Slot::Current ? &overlapCurrent_ : &overlapPrevious_;
+  if (ghostDisplacement_ != Teuchos::null && slot == Slot::Current) {
+    // The state's displacement is the owned part of overlapCurrent_: it needs its ghosts only,
+    // and any other vector must not be imported over it.
+    if (dofValues(d).data() == dofValues(*overlapCurrent_).data()) {
+      ghostDisplacement_->doImport(d, *ghostImporter_, Tpetra::INSERT);
+      return dofValues(*overlapCurrent_);
+    }
+    target = &overlapOther_;
+  }
+  if (*target == Teuchos::null)
+    *target = Teuchos::rcp(new Vector(overlapMap_));
+  (*target)->doImport(d, *importer_, Tpetra::INSERT);
+  return dofValues(**target);
+}
+
+void DofLayout::scatterOwned(const std::vector<double>& global, Vector& owned) const {
+  const auto view = owned.getLocalViewHost(Tpetra::Access::OverwriteAll);
+  for (std::size_t i = 0; i < ownedNodes_.size(); ++i)
+    for (int component = 0; component < 3; ++component)
+      view(3 * i + component, 0) = global[globalDof(ownedNodes_[i], component)];
+}
+
+std::vector<double> DofLayout::gatherGlobal(const Vector& owned) const {
+  std::vector<double> global(3 * numGlobalNodes_, 0.0);
+  const auto view = owned.getLocalViewHost(Tpetra::Access::ReadOnly);
+  for (std::size_t i = 0; i < ownedNodes_.size(); ++i)
+    for (int component = 0; component < 3; ++component)
+      global[globalDof(ownedNodes_[i], component)] = view(3 * i + component, 0);
+  // Every entry has one owner: the sum over ranks is the gather.
+  MPI_Allreduce(MPI_IN_PLACE, global.data(), static_cast<int>(global.size()), MPI_DOUBLE, MPI_SUM,
+                mpiComm_);
+  return global;
+}
+
+std::vector<double> DofLayout::scatterOwnedRows(const std::vector<double>& global,
+                                                const std::vector<int>& rows) const {
+  std::vector<double> values(rows.size());
+  for (std::size_t i = 0; i < rows.size(); ++i)
+    values[i] = global[globalDofOfRow(ownedNodes_, rows[i])];
+  return values;
+}
+
+std::vector<double> DofLayout::gatherGlobalRows(const std::vector<int>& rows,
+                                                const std::vector<double>& values) const {
+  std::vector<double> global(3 * numGlobalNodes_, 0.0);
+  for (std::size_t i = 0; i < rows.size(); ++i)
+    global[globalDofOfRow(ownedNodes_, rows[i])] = values[i];
+  MPI_Allreduce(MPI_IN_PLACE, global.data(), static_cast<int>(global.size()), MPI_DOUBLE, MPI_SUM,
+                mpiComm_);
+  return global;
+}
+
+} // namespace fracsim

@@ -1,0 +1,271 @@
+// The force kernels of LinkSystem: each is the one link loop of parallel/link_assembly.hpp with
+// what a link contributes (its force; its force and fracture index; its force and tangent; the
+// stress-averaged force and its Jacobian), then the contact.
+
+#include "fracsim/parallel/link_system.hpp"
+
+#include "fracsim/io/run_times.hpp"
+#include "fracsim/parallel/contact_system.hpp"
+#include "fracsim/physics/energy_consistent_link.hpp"
+#include "fracsim/physics/fracture.hpp"
+#include "fracsim/physics/reissner_link.hpp"
+
+#include "link_assembly.hpp"
+
+#include <Sacado.hpp>
+#include <Teuchos_CommHelpers.hpp>
+
+namespace fracsim {
+
+namespace {
+
+/// The owned dofs of a force vector as one contiguous array, for the kernels to add to.
+auto dofValuesToAdd(Vector& force) {
+  return Kokkos::subview(force.getLocalViewDevice(Tpetra::Access::ReadWrite), Kokkos::ALL(), 0);
+}
+
+using HalfAngles = Kokkos::View<const HalfAngle*, DeviceType>;
+
+/// A link's force from its nodes' half angles of rotation (computed once per node).
+struct LinkForce {
+  LinkSections sections;
+  HalfAngles halves;
+
+  KOKKOS_INLINE_FUNCTION double operator()(int k, const LinkEnds& ends, const double dofs[6],
+                                           double force[6], bool) const {
+    return linkForce(sections(k), dofs, halves(ends.first), halves(ends.second), force);
+  }
+};
+
+/// LinkForce, and the fracture index of the links this rank books: those that reach 1 take a
+/// slot of `list` (the count goes on past its capacity, for the caller to make room).
+struct LinkForceCheckingFracture {
+  LinkSections sections;
+  HalfAngles halves;
+  Kokkos::View<const LinkThresholds*, DeviceType> thresholds;
+  Kokkos::View<LinkSystem::Failure*, DeviceType> list;
+  Kokkos::View<int, DeviceType> count;
+  int capacity = 0;
+
+  KOKKOS_INLINE_FUNCTION double operator()(int k, const LinkEnds& ends, const double dofs[6],
+                                           double force[6], bool owned) const {
+    LinkStrains strains;
+    const double w =
+        linkForce(sections(k), dofs, halves(ends.first), halves(ends.second), force, &strains);
+    if (owned) {
+      const LinkThresholds threshold = thresholds(k);
+      if (fractureIndexMayReachOne(strains, dofs[2], dofs[5], threshold.strain,
+                                   threshold.rotation)) {
+        const double index =
+            fractureIndex(strains, dofs[2], dofs[5], threshold.strain, threshold.rotation);
+        if (index >= 1.0) {
+          const int slot = Kokkos::atomic_fetch_add(&count(), 1);
+          if (slot < capacity)
+            list(slot) = {k, index, w};
+        }
+      }
+    }
+    return w;
+  }
+};
+
+/// The matrix values the tangent kernels add into.
+using MatrixValues = decltype(std::declval<CrsMatrix&>().getLocalMatrixDevice().values);
+
+/// A link's force and consistent tangent, its block added at `offsets`.
+struct LinkForceAndTangent {
+  LinkSections sections;
+  Kokkos::View<const int* [36], DeviceType> offsets;
+  MatrixValues values;
+
+  KOKKOS_INLINE_FUNCTION double operator()(int k, const LinkEnds&, const double dofs[6],
+                                           double force[6], bool) const {
+    double stiffness[36];
+    const double w = linkForceAndTangent(sections(k), dofs, force, stiffness);
+    for (int e = 0; e < 36; ++e)
+      if (offsets(k, e) >= 0)
+        Kokkos::atomic_add(&values(offsets(k, e)), stiffness[e]);
+    return w;
+  }
+};
+
+/// The stress-averaged force of a link for the step from the gathered `previous` dofs to the
+/// current ones and, when `withTangent`, its Jacobian with respect to the current dofs (no
+/// energy: the scheme books the dissipation on its own).
+struct StressAveragedLinkForce {
+  LinkSections sections;
+  DofLayout::Gathered previous;
+  double alpha1 = 0.0;
+  bool withTangent = false;
+  Kokkos::View<const int* [36], DeviceType> offsets;
+  MatrixValues values;
+
+  KOKKOS_INLINE_FUNCTION double operator()(int k, const LinkEnds& ends, const double dofs[6],
+                                           double force[6], bool) const {
+    using Fad = Sacado::Fad::SFad<double, 6>;
+    double old[6];
+    gatherDofs(ends, previous, old);
+    Fad dNewFad[6], local[6];
+    for (int i = 0; i < 6; ++i)
+      dNewFad[i] = Fad(6, i, dofs[i]);
+    fracsim::stressAveragedForce(sections(k), old, dNewFad, alpha1, local);
+    for (int i = 0; i < 6; ++i)
+      force[i] = local[i].val();
+    if (withTangent)
+      for (int i = 0; i < 6; ++i)
+        for (int j = 0; j < 6; ++j)
+          if (offsets(k, 6 * i + j) >= 0)
+            Kokkos::atomic_add(&values(offsets(k, 6 * i + j)), local[i].dx(j));
+    return 0.0;
+  }
+};
+
+/// The sum of a rank's `value` over all ranks (collective).
+double sumOverRanks(const Comm& comm, double value) {
+  double total = 0.0;
+  Teuchos::reduceAll(comm, Teuchos::REDUCE_SUM, 1, &value, &total);
+  return total;
+}
+
+} // namespace
+
+Kokkos::View<const HalfAngle*, DeviceType>
+LinkSystem::nodeHalfAngles(const DofLayout::Gathered& x) const {
+  const auto halves = halfAngles_;
+  Kokkos::parallel_for(
+      "node half angles", Kokkos::RangePolicy<ExecutionSpace>(0, halves.extent(0)),
+      KOKKOS_LAMBDA(const int i) { halves(i) = halfAngle(x(3 * i + 2)); });
+  return halves;
+}
+
+double LinkSystem::explicitLinkForces(const Vector& d, Vector& force, int* failing) const {
+  const auto x = layout_.gather(d, DofLayout::Slot::Current);
+  force.putScalar(0.0);
+  const int numOwned = layout_.numOwnedNodes();
+  const auto halves = nodeHalfAngles(x);
+  const auto f = dofValuesToAdd(force);
+  if (failing == nullptr)
+    return assembleLinks("link forces", links_, x, numOwned, f,
+                         LinkForce{links_.sections, halves});
+  // Links that reach P >= 1 take a slot of failureList_; when there are more of them than
+  // slots, the pass runs again with room for all (rare: a step breaks few links).
+  for (;;) {
+    const int capacity = static_cast<int>(failureList_.extent(0));
+    Kokkos::deep_copy(failureCount_, 0);
+    const double energy =
+        assembleLinks("link forces and fracture criterion", links_, x, numOwned, f,
+                      LinkForceCheckingFracture{links_.sections, halves, links_.thresholds,
+                                                failureList_, failureCount_, capacity});
+    Kokkos::deep_copy(*failing, failureCount_);
+    if (*failing <= capacity)
+      return energy;
+    failureList_ = Kokkos::View<Failure*, DeviceType>("failing links", 2 * *failing);
+    force.putScalar(0.0);
+  }
+}
+
+double LinkSystem::internalForce(const Vector& d, Vector& force) const {
+  TimedScope timed(runTimes_, RunTimes::Forces);
+  const double energy = explicitLinkForces(d, force, nullptr);
+  addContact(d, force, nullptr);
+  return sumOverRanks(*layout_.comm(), energy);
+}
+
+double LinkSystem::internalForceCheckingFracture(const Vector& d, Vector& force,
+                                                 int& failures) const {
+  TimedScope timed(runTimes_, RunTimes::Forces);
+  const double energy = linkForceCheckingFracture(d, force, failures);
+  addContact(d, force, nullptr);
+  return energy;
+}
+
+double LinkSystem::linkForceCheckingFracture(const Vector& d, Vector& force, int& failures) const {
+  int found = 0;
+  const double energy = explicitLinkForces(d, force, &found);
+  const double sums[2] = {energy, static_cast<double>(found)}; // stored energy, failing links
+  double total[2] = {0.0, 0.0};
+  Teuchos::reduceAll(*layout_.comm(), Teuchos::REDUCE_SUM, 2, sums, total);
+  failures = static_cast<int>(total[1]);
+  return total[0];
+}
+
+const TangentOffsets& LinkSystem::startTangent(CrsMatrix& tangent) const {
+  const TangentOffsets& offsets = jacobian_.offsets(tangent, constraints_);
+  tangent.resumeFill();
+  tangent.setAllToScalar(0.0);
+  return offsets;
+}
+
+void LinkSystem::addConstrainedDiagonal(CrsMatrix& tangent, const TangentOffsets& offsets) const {
+  const auto values = tangent.getLocalMatrixDevice().values;
+  const auto diagonalOffsets = offsets.constrainedDiagonal;
+  const double diagonal = constraints_.diagonal();
+  Kokkos::parallel_for(
+      "constrained diagonal", Kokkos::RangePolicy<ExecutionSpace>(0, diagonalOffsets.extent(0)),
+      KOKKOS_LAMBDA(const int r) { Kokkos::atomic_add(&values(diagonalOffsets(r)), diagonal); });
+}
+
+double LinkSystem::internalForceAndTangent(const Vector& d, Vector& force,
+                                           CrsMatrix& tangent) const {
+  TimedScope timed(runTimes_, RunTimes::Forces);
+  const TangentOffsets& offsets = startTangent(tangent);
+  const auto x = layout_.gather(d, DofLayout::Slot::Current);
+  force.putScalar(0.0);
+  const double energy = assembleLinks(
+      "link forces and tangents", links_, x, layout_.numOwnedNodes(), dofValuesToAdd(force),
+      LinkForceAndTangent{links_.sections, offsets.link, tangent.getLocalMatrixDevice().values});
+  addConstrainedDiagonal(tangent, offsets);
+  tangent.fillComplete();
+  addContact(d, force, &tangent);
+  return sumOverRanks(*layout_.comm(), energy);
+}
+
+void LinkSystem::stressAveragedForce(const Vector& dOld, const Vector& dNew, double alpha1,
+                                     Vector& force, CrsMatrix* tangent) const {
+  TimedScope timed(runTimes_, RunTimes::Forces);
+  const TangentOffsets* offsets = tangent ? &startTangent(*tangent) : nullptr;
+  const auto x = layout_.gather(dNew, DofLayout::Slot::Current);
+  const auto xOld = layout_.gather(dOld, DofLayout::Slot::Previous);
+  force.putScalar(0.0);
+  {
+    StressAveragedLinkForce contribution{links_.sections, xOld, alpha1, tangent != nullptr, {}, {}};
+    if (tangent) {
+      contribution.offsets = offsets->link;
+      contribution.values = tangent->getLocalMatrixDevice().values;
+    }
+    assembleLinks("stress-averaged link forces", links_, x, layout_.numOwnedNodes(),
+                  dofValuesToAdd(force), contribution);
+    if (tangent)
+      addConstrainedDiagonal(*tangent, *offsets);
+  }
+  if (tangent)
+    tangent->fillComplete();
+  // Contact enters the energy-decaying step at the end point: for a convex penalty that
+  // dissipates, never creates energy (the schemes book it as numerical dissipation).
+  addContact(dNew, force, tangent);
+}
+
+double LinkSystem::stressAveragedDissipation(const Vector& dOld, const Vector& dNew,
+                                             double alpha1) const {
+  const auto x = layout_.gather(dNew, DofLayout::Slot::Current);
+  const auto xOld = layout_.gather(dOld, DofLayout::Slot::Previous);
+  const auto ends = links_.ends;
+  const auto sections = links_.sections;
+  const auto states = links_.state;
+  double dissipation = 0.0;
+  // Not an assembly: no force, and each link booked once, by its owner.
+  Kokkos::parallel_reduce(
+      "stress-averaged dissipation", Kokkos::RangePolicy<ExecutionSpace>(0, ends.extent(0)),
+      KOKKOS_LAMBDA(const int k, double& sum) {
+        if (states(k) != (link_state::kIntact | link_state::kCountsEnergy))
+          return;
+        double dofs[6], old[6];
+        gatherDofs(ends(k), x, dofs);
+        gatherDofs(ends(k), xOld, old);
+        sum += fracsim::stressAveragedDissipation(sections(k), old, dofs, alpha1);
+      },
+      dissipation);
+  return sumOverRanks(*layout_.comm(), dissipation);
+}
+
+} // namespace fracsim
