@@ -33,6 +33,8 @@ fracsim_unit_test(fracture_test fracture_test.cpp MPI)
 fracsim_unit_test(contact_test contact_test.cpp MPI)
 fracsim_unit_test(failure_test failure_test.cpp MPI)
 fracsim_unit_test(dof_map_test dof_map_test.cpp MPI)
+fracsim_unit_test(dof_layout_test dof_layout_test.cpp MPI)
+fracsim_unit_test(jacobian_graph_test jacobian_graph_test.cpp MPI)
 # The reduced decks of tests/regression against their stored key numbers (issue 6).
 fracsim_unit_test(regression_test regression_test.cpp MPI)
 
