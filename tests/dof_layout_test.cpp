@@ -186,8 +186,8 @@ TEST(DofConstraints, FlagsFollowTheLocalDofsAndTheOwnedRows) {
   constraints.set(constrained, 7.0, layout);
   EXPECT_EQ(constraints.diagonal(), 7.0);
   auto expectLocalFlags = [&] {
-    const auto flags = Kokkos::create_mirror_view_and_copy(Kokkos::HostSpace(),
-                                                           constraints.localFlags());
+    const auto flags =
+        Kokkos::create_mirror_view_and_copy(Kokkos::HostSpace(), constraints.localFlags());
     const auto& nodes = layout.localNodes();
     ASSERT_EQ(flags.extent(0), 3 * nodes.size());
     for (std::size_t i = 0; i < nodes.size(); ++i)
@@ -205,7 +205,8 @@ TEST(DofConstraints, FlagsFollowTheLocalDofsAndTheOwnedRows) {
     expected.push_back(last);
     expected.push_back(last + 2);
   }
-  const auto rows = Kokkos::create_mirror_view_and_copy(Kokkos::HostSpace(), constraints.ownedRows());
+  const auto rows =
+      Kokkos::create_mirror_view_and_copy(Kokkos::HostSpace(), constraints.ownedRows());
   EXPECT_EQ(std::vector<int>(rows.data(), rows.data() + rows.extent(0)), expected);
   // A layout that grew keeps the flags, the new ghost's too.
   layout.addGhosts({0, kNodes - 1});

@@ -134,13 +134,15 @@ TEST(JacobianGraph, OffsetsAreTheEntriesOfEachLinkBlock) {
   // The diagonals: of each prescribed owned row, and of every owned row unless prescribed.
   const auto prescribed =
       Kokkos::create_mirror_view_and_copy(Kokkos::HostSpace(), offsets.constrainedDiagonal);
-  const auto rows = Kokkos::create_mirror_view_and_copy(Kokkos::HostSpace(), constraints.ownedRows());
+  const auto rows =
+      Kokkos::create_mirror_view_and_copy(Kokkos::HostSpace(), constraints.ownedRows());
   ASSERT_EQ(prescribed.extent(0), rows.extent(0));
   for (std::size_t r = 0; r < rows.extent(0); ++r) {
     const GlobalOrdinal row = chain.layout->ownedMap()->getGlobalElement(rows(r));
     EXPECT_EQ(entryAt(*matrix, prescribed(r)), (std::array<GlobalOrdinal, 2>{row, row}));
   }
-  const auto diagonal = Kokkos::create_mirror_view_and_copy(Kokkos::HostSpace(), offsets.ownedDiagonal);
+  const auto diagonal =
+      Kokkos::create_mirror_view_and_copy(Kokkos::HostSpace(), offsets.ownedDiagonal);
   ASSERT_EQ(diagonal.extent(0), 3 * chain.layout->ownedNodes().size());
   for (std::size_t r = 0; r < diagonal.extent(0); ++r) {
     const GlobalOrdinal row = chain.layout->ownedMap()->getGlobalElement(static_cast<int>(r));

@@ -1,5 +1,6 @@
 #include "fracsim/parallel/contact_system.hpp"
 
+#include "fracsim/compressed_rows.hpp"
 #include "fracsim/parallel/communicator.hpp"
 #include "fracsim/parallel/dof_layout.hpp"
 #include "fracsim/parallel/gather.hpp"
@@ -148,14 +149,14 @@ void ContactSystem::setConstrainedDofs(const std::vector<char>& constrained) {
 
 CellPose ContactSystem::pose(int i, const std::vector<double>& x) const {
   const int c = surface_[i];
-  CellPose p;
-  p.vertices = lattice_.polygonVertex.data() + lattice_.polygonOffset[c];
-  p.count = lattice_.numCellVertices(c);
-  p.nucleus = lattice_.nucleus[c];
-  p.u = x[3 * i];
-  p.v = x[3 * i + 1];
-  p.psi = x[3 * i + 2];
-  return p;
+  CellPose cell;
+  cell.vertices = lattice_.polygonVertex.data() + lattice_.polygonOffset[c];
+  cell.count = lattice_.numCellVertices(c);
+  cell.nucleus = lattice_.nucleus[c];
+  cell.u = x[3 * i];
+  cell.v = x[3 * i + 1];
+  cell.psi = x[3 * i + 2];
+  return cell;
 }
 
 ContactLaw ContactSystem::law(int a, int b) const {
@@ -170,10 +171,10 @@ void ContactSystem::listCandidates() {
   // the next listing when their nuclei are closer than the sum of their radii and the skin, so
   // in the same or an adjacent bin. The grid and its visiting order depend on the surface cells
   // only, so each row sums its pairs in the same order on any number of ranks.
-  const int n = static_cast<int>(surface_.size());
+  const int numSurface = static_cast<int>(surface_.size());
   const auto& centre = centre_;
   double xmin = 1e300, ymin = 1e300, xmax = -1e300, ymax = -1e300;
-  for (int i = 0; i < n; ++i) {
+  for (int i = 0; i < numSurface; ++i) {
     xmin = std::min(xmin, centre[i].x);
     xmax = std::max(xmax, centre[i].x);
     ymin = std::min(ymin, centre[i].y);
@@ -181,34 +182,28 @@ void ContactSystem::listCandidates() {
   }
   double side = 2.0 * maxRadius_ + skin_;
   // Fragments flying far apart must not make the grid huge: at most about 4 bins per cell.
-  while (n > 0 && ((xmax - xmin) / side + 1.0) * ((ymax - ymin) / side + 1.0) > 4.0 * n + 16.0)
+  while (numSurface > 0 &&
+         ((xmax - xmin) / side + 1.0) * ((ymax - ymin) / side + 1.0) > 4.0 * numSurface + 16.0)
     side *= 2.0;
-  const int nx = n > 0 ? static_cast<int>((xmax - xmin) / side) + 1 : 0;
-  const int ny = n > 0 ? static_cast<int>((ymax - ymin) / side) + 1 : 0;
+  const int nx = numSurface > 0 ? static_cast<int>((xmax - xmin) / side) + 1 : 0;
+  const int ny = numSurface > 0 ? static_cast<int>((ymax - ymin) / side) + 1 : 0;
   auto binOf = [&](int i, int& bx, int& by) {
     bx = std::min(nx - 1, static_cast<int>((centre[i].x - xmin) / side));
     by = std::min(ny - 1, static_cast<int>((centre[i].y - ymin) / side));
   };
-  binStart_.assign(static_cast<std::size_t>(nx) * ny + 1, 0);
-  binCells_.resize(static_cast<std::size_t>(n));
-  for (int i = 0; i < n; ++i) {
-    int bx, by;
-    binOf(i, bx, by);
-    ++binStart_[static_cast<std::size_t>(by) * nx + bx + 1];
-  }
-  for (std::size_t b = 1; b < binStart_.size(); ++b)
-    binStart_[b] += binStart_[b - 1];
-  {
-    std::vector<int> fill(binStart_.begin(), binStart_.end() - 1);
-    for (int i = 0; i < n; ++i) {
+  // The cells of each bin, in surface order.
+  CompressedRows bins = compressedRows(nx * ny, [&](const auto& add) {
+    for (int i = 0; i < numSurface; ++i) {
       int bx, by;
       binOf(i, bx, by);
-      binCells_[fill[static_cast<std::size_t>(by) * nx + bx]++] = i;
+      add(by * nx + bx, i);
     }
-  }
+  });
+  binStart_ = std::move(bins.start);
+  binCells_ = std::move(bins.value);
 
   candidates_.clear();
-  for (int i = 0; i < n; ++i) {
+  for (int i = 0; i < numSurface; ++i) {
     const int a = surface_[i];
     const bool ownsA = owner_[a] == rank_;
     int bx, by;
@@ -243,7 +238,7 @@ void ContactSystem::listCandidates() {
   }
   std::sort(candidates_.begin(), candidates_.end(), candidateOrder);
   listed_ = trial_;
-  moved_.assign(static_cast<std::size_t>(n), 0.0);
+  moved_.assign(static_cast<std::size_t>(numSurface), 0.0);
   candidatesStale_ = false;
 }
 
@@ -265,9 +260,9 @@ void ContactSystem::evaluatePair(const Candidate& candidate, double& potential, 
     if (slip != committedSlip_.end())
       committedSlip = slip->second;
   }
-  const PairForce f =
+  const PairForce pairForce =
       contactPairForce(first, second, increment, committedSlip, law(a, b), minimumArea_);
-  if (!f.touching)
+  if (!pairForce.touching)
     return;
   Pair pair;
   pair.a = a;
@@ -275,14 +270,14 @@ void ContactSystem::evaluatePair(const Candidate& candidate, double& potential, 
   pair.ia = i;
   pair.ib = j;
   pair.coupled = candidate.coupled;
-  pair.slip = f.slip;
-  std::copy(f.force, f.force + 6, pair.force);
+  pair.slip = pairForce.slip;
+  std::copy(pairForce.force, pairForce.force + 6, pair.force);
   pairs_.push_back(pair);
   if (candidate.ownsA) {
-    potential += f.potential;
-    dissipated += f.dissipated;
+    potential += pairForce.potential;
+    dissipated += pairForce.dissipated;
     touching += 1.0;
-    touches_.push_back({a, b, f.area});
+    touches_.push_back({a, b, pairForce.area});
   }
 }
 
@@ -299,14 +294,14 @@ int ContactSystem::addForce(const Vector& d, Vector& force) {
     const auto view = surfaceDisplacement_->getLocalViewHost(Tpetra::Access::ReadOnly);
     trial_.assign(view.data(), view.data() + view.extent(0));
   }
-  const int n = static_cast<int>(surface_.size());
-  for (int i = 0; i < 3 * n; ++i)
+  const int numSurface = static_cast<int>(surface_.size());
+  for (int i = 0; i < 3 * numSurface; ++i)
     if (std::isnan(committed_[i]))
       committed_[i] = trial_[i];
 
-  centre_.resize(static_cast<std::size_t>(n));
+  centre_.resize(static_cast<std::size_t>(numSurface));
   double farthest = 0.0; // how far a vertex moved since the candidates were listed
-  for (int i = 0; i < n; ++i) {
+  for (int i = 0; i < numSurface; ++i) {
     const int c = surface_[i];
     const Point2& X = lattice_.nucleus[c];
     centre_[i] = {X.x + trial_[3 * i], X.y + trial_[3 * i + 1]};
@@ -333,7 +328,7 @@ int ContactSystem::addForce(const Vector& d, Vector& force) {
   }
 
   {
-    const auto f = force.getLocalViewHost(Tpetra::Access::ReadWrite);
+    const auto forceView = force.getLocalViewHost(Tpetra::Access::ReadWrite);
     for (const Pair& pair : pairs_)
       for (int end = 0; end < 2; ++end) {
         const int node = end == 0 ? pair.a : pair.b;
@@ -341,7 +336,7 @@ int ContactSystem::addForce(const Vector& d, Vector& force) {
           continue;
         const LocalOrdinal row = ownedMap_->getLocalElement(3 * static_cast<GlobalOrdinal>(node));
         for (int k = 0; k < 3; ++k)
-          f(row + k, 0) += pair.force[3 * end + k];
+          forceView(row + k, 0) += pair.force[3 * end + k];
       }
   }
   double local[3] = {potential, dissipated, touching}, global[3] = {0, 0, 0};
@@ -378,9 +373,9 @@ void ContactSystem::addTangent(CrsMatrix& tangent) {
           increment[k] = x[3 * pair.ia + k] - committed_[3 * pair.ia + k];
           increment[3 + k] = x[3 * pair.ib + k] - committed_[3 * pair.ib + k];
         }
-        const PairForce f = contactPairForce(pose(pair.ia, x), pose(pair.ib, x), increment,
-                                             committedSlip, pairLaw, minimumArea_);
-        std::copy(f.force, f.force + 6, forces[s]);
+        const PairForce pairForce = contactPairForce(pose(pair.ia, x), pose(pair.ib, x), increment,
+                                                     committedSlip, pairLaw, minimumArea_);
+        std::copy(pairForce.force, pairForce.force + 6, forces[s]);
       }
       x[dof] = trial_[dof];
       for (int row = 0; row < 6; ++row)

@@ -8,8 +8,7 @@
 namespace fracsim {
 
 double initialStiffnessGershgorinBound(const Lattice& lattice, const DofLayout& layout,
-                                       const LocalLinks& links,
-                                       const DofConstraints& constraints) {
+                                       const LocalLinks& links, const DofConstraints& constraints) {
   // Per owned node: the sum of its links' diagonal 3x3 blocks, and per dof the sum of
   // |K_rc| / sqrt(m_r m_c) over the free dofs of the nodes linked to it (one link per pair, so
   // each off-diagonal entry of K0 is one link's). Each node sums its own links, in link order

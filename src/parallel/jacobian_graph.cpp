@@ -51,8 +51,7 @@ void JacobianGraph::build() const {
       neighbours[b].push_back(a);
   }
   using LocalGraph = CrsGraph::local_graph_device_type;
-  typename LocalGraph::row_map_type::non_const_type rowPointers("row pointers",
-                                                                3 * numOwned + 1);
+  typename LocalGraph::row_map_type::non_const_type rowPointers("row pointers", 3 * numOwned + 1);
   auto rowPointersHost = Kokkos::create_mirror_view(rowPointers);
   std::size_t entries = 0;
   rowPointersHost(0) = 0;
@@ -75,8 +74,8 @@ void JacobianGraph::build() const {
           columnsHost(next++) = 3 * j + e;
   Kokkos::deep_copy(rowPointers, rowPointersHost);
   Kokkos::deep_copy(columns, columnsHost);
-  auto graph = Teuchos::rcp(
-      new CrsGraph(layout_.ownedMap(), layout_.overlapMap(), rowPointers, columns));
+  auto graph =
+      Teuchos::rcp(new CrsGraph(layout_.ownedMap(), layout_.overlapMap(), rowPointers, columns));
   graph->fillComplete(layout_.ownedMap(), layout_.ownedMap());
   graph_ = graph;
 }
@@ -87,13 +86,13 @@ const TangentOffsets& JacobianGraph::offsets(const CrsMatrix& tangent,
     return offsets_;
   // On the host, once: the graph is fixed, so are the positions of the link blocks.
   const int numOwned = layout_.numOwnedNodes();
-  const auto K = tangent.getLocalMatrixHost();
+  const auto matrix = tangent.getLocalMatrixHost();
   const auto ends = Kokkos::create_mirror_view_and_copy(Kokkos::HostSpace(), ends_);
   const auto constrained =
       Kokkos::create_mirror_view_and_copy(Kokkos::HostSpace(), constraints.localFlags());
   auto find = [&](int row, int column) {
-    for (auto e = K.graph.row_map(row); e < K.graph.row_map(row + 1); ++e)
-      if (K.graph.entries(e) == column)
+    for (auto e = matrix.graph.row_map(row); e < matrix.graph.row_map(row + 1); ++e)
+      if (matrix.graph.entries(e) == column)
         return static_cast<int>(e);
     throw std::logic_error("JacobianGraph: a link entry is missing from the Jacobian graph");
   };
@@ -111,7 +110,8 @@ const TangentOffsets& JacobianGraph::offsets(const CrsMatrix& tangent,
           }
       }
   Kokkos::deep_copy(linkOffsets, linkOffsetsHost);
-  const auto rows = Kokkos::create_mirror_view_and_copy(Kokkos::HostSpace(), constraints.ownedRows());
+  const auto rows =
+      Kokkos::create_mirror_view_and_copy(Kokkos::HostSpace(), constraints.ownedRows());
   auto diagonal = Kokkos::View<int*, DeviceType>("diagonal offsets", rows.extent(0));
   auto diagonalHost = Kokkos::create_mirror_view(diagonal);
   for (std::size_t r = 0; r < rows.extent(0); ++r)
@@ -128,8 +128,7 @@ const TangentOffsets& JacobianGraph::offsets(const CrsMatrix& tangent,
 }
 
 void JacobianGraph::addToTangent(CrsMatrix& tangent, const Vector& diagonal, double factor,
-                                 const CrsMatrix* matrix,
-                                 const DofConstraints& constraints) const {
+                                 const CrsMatrix* matrix, const DofConstraints& constraints) const {
   const TangentOffsets& where = offsets(tangent, constraints);
   tangent.resumeFill();
   {

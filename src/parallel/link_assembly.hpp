@@ -13,16 +13,17 @@
 namespace fracsim {
 
 /// Reads a link's six dofs (u v psi of its first node, then of its second) from the gathered
-/// dofs x.
+/// dofs.
 template <class Dofs>
-KOKKOS_INLINE_FUNCTION void gatherDofs(const LinkEnds& ends, const Dofs& x, double d[6]) {
+KOKKOS_INLINE_FUNCTION void gatherDofs(const LinkEnds& ends, const Dofs& gathered,
+                                       double linkDofs[6]) {
   const int first = 3 * ends.first, second = 3 * ends.second;
-  d[0] = x(first);
-  d[1] = x(first + 1);
-  d[2] = x(first + 2);
-  d[3] = x(second);
-  d[4] = x(second + 1);
-  d[5] = x(second + 2);
+  linkDofs[0] = gathered(first);
+  linkDofs[1] = gathered(first + 1);
+  linkDofs[2] = gathered(first + 2);
+  linkDofs[3] = gathered(second);
+  linkDofs[4] = gathered(second + 1);
+  linkDofs[5] = gathered(second + 2);
 }
 
 /// Adds a link's six force components to the rows of its owned nodes (ghost nodes' rows are
@@ -39,14 +40,14 @@ KOKKOS_INLINE_FUNCTION void scatterForce(const LinkEnds& ends, int numOwned, con
   }
 }
 
-/// Runs `contribution` on every intact local link of `links` at the gathered dofs `x`, adds
+/// Runs `contribution` on every intact local link of `links` at the `gathered` dofs, adds
 /// the forces it returns to `force` (owned rows; numOwned owned nodes) and returns the sum of
 /// its energies over the links this rank owns. A contribution is called as
 ///   double contribution(int k, const LinkEnds& ends, const double dofs[6], double force[6],
 ///                       bool owned)
 /// for local link k, with `owned` whether this rank books the link (and so checks fracture).
 template <class Contribution, class Dofs, class Force>
-double assembleLinks(const char* name, const LocalLinks& links, const Dofs& x, int numOwned,
+double assembleLinks(const char* name, const LocalLinks& links, const Dofs& gathered, int numOwned,
                      const Force& force, const Contribution& contribution) {
   const auto ends = links.ends;
   const auto states = links.state;
@@ -60,7 +61,7 @@ double assembleLinks(const char* name, const LocalLinks& links, const Dofs& x, i
         const LinkEnds linkEnds = ends(k);
         const bool owned = (state & link_state::kCountsEnergy) != 0;
         double dofs[6], local[6];
-        gatherDofs(linkEnds, x, dofs);
+        gatherDofs(linkEnds, gathered, dofs);
         const double w = contribution(k, linkEnds, dofs, local, owned);
         if (owned)
           sum += w;

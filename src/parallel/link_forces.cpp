@@ -130,32 +130,32 @@ double sumOverRanks(const Comm& comm, double value) {
 } // namespace
 
 Kokkos::View<const HalfAngle*, DeviceType>
-LinkSystem::nodeHalfAngles(const DofLayout::Gathered& x) const {
+LinkSystem::nodeHalfAngles(const DofLayout::Gathered& displacement) const {
   const auto halves = halfAngles_;
   Kokkos::parallel_for(
       "node half angles", Kokkos::RangePolicy<ExecutionSpace>(0, halves.extent(0)),
-      KOKKOS_LAMBDA(const int i) { halves(i) = halfAngle(x(3 * i + 2)); });
+      KOKKOS_LAMBDA(const int i) { halves(i) = halfAngle(displacement(3 * i + 2)); });
   return halves;
 }
 
 double LinkSystem::explicitLinkForces(const Vector& d, Vector& force, int* failing) const {
-  const auto x = layout_.gather(d, DofLayout::Slot::Current);
+  const auto displacement = layout_.gather(d, DofLayout::Slot::Current);
   force.putScalar(0.0);
   const int numOwned = layout_.numOwnedNodes();
-  const auto halves = nodeHalfAngles(x);
-  const auto f = dofValuesToAdd(force);
+  const auto halves = nodeHalfAngles(displacement);
+  const auto forceValues = dofValuesToAdd(force);
   if (failing == nullptr)
-    return assembleLinks("link forces", links_, x, numOwned, f,
+    return assembleLinks("link forces", links_, displacement, numOwned, forceValues,
                          LinkForce{links_.sections, halves});
   // Links that reach P >= 1 take a slot of failureList_; when there are more of them than
   // slots, the pass runs again with room for all (rare: a step breaks few links).
   for (;;) {
     const int capacity = static_cast<int>(failureList_.extent(0));
     Kokkos::deep_copy(failureCount_, 0);
-    const double energy =
-        assembleLinks("link forces and fracture criterion", links_, x, numOwned, f,
-                      LinkForceCheckingFracture{links_.sections, halves, links_.thresholds,
-                                                failureList_, failureCount_, capacity});
+    const double energy = assembleLinks(
+        "link forces and fracture criterion", links_, displacement, numOwned, forceValues,
+        LinkForceCheckingFracture{links_.sections, halves, links_.thresholds, failureList_,
+                                  failureCount_, capacity});
     Kokkos::deep_copy(*failing, failureCount_);
     if (*failing <= capacity)
       return energy;
@@ -209,10 +209,11 @@ double LinkSystem::internalForceAndTangent(const Vector& d, Vector& force,
                                            CrsMatrix& tangent) const {
   TimedScope timed(runTimes_, RunTimes::Forces);
   const TangentOffsets& offsets = startTangent(tangent);
-  const auto x = layout_.gather(d, DofLayout::Slot::Current);
+  const auto displacement = layout_.gather(d, DofLayout::Slot::Current);
   force.putScalar(0.0);
   const double energy = assembleLinks(
-      "link forces and tangents", links_, x, layout_.numOwnedNodes(), dofValuesToAdd(force),
+      "link forces and tangents", links_, displacement, layout_.numOwnedNodes(),
+      dofValuesToAdd(force),
       LinkForceAndTangent{links_.sections, offsets.link, tangent.getLocalMatrixDevice().values});
   addConstrainedDiagonal(tangent, offsets);
   tangent.fillComplete();
@@ -224,16 +225,17 @@ void LinkSystem::stressAveragedForce(const Vector& dOld, const Vector& dNew, dou
                                      Vector& force, CrsMatrix* tangent) const {
   TimedScope timed(runTimes_, RunTimes::Forces);
   const TangentOffsets* offsets = tangent ? &startTangent(*tangent) : nullptr;
-  const auto x = layout_.gather(dNew, DofLayout::Slot::Current);
-  const auto xOld = layout_.gather(dOld, DofLayout::Slot::Previous);
+  const auto displacement = layout_.gather(dNew, DofLayout::Slot::Current);
+  const auto previousDisplacement = layout_.gather(dOld, DofLayout::Slot::Previous);
   force.putScalar(0.0);
   {
-    StressAveragedLinkForce contribution{links_.sections, xOld, alpha1, tangent != nullptr, {}, {}};
+    StressAveragedLinkForce contribution{
+        links_.sections, previousDisplacement, alpha1, tangent != nullptr, {}, {}};
     if (tangent) {
       contribution.offsets = offsets->link;
       contribution.values = tangent->getLocalMatrixDevice().values;
     }
-    assembleLinks("stress-averaged link forces", links_, x, layout_.numOwnedNodes(),
+    assembleLinks("stress-averaged link forces", links_, displacement, layout_.numOwnedNodes(),
                   dofValuesToAdd(force), contribution);
     if (tangent)
       addConstrainedDiagonal(*tangent, *offsets);
@@ -247,8 +249,8 @@ void LinkSystem::stressAveragedForce(const Vector& dOld, const Vector& dNew, dou
 
 double LinkSystem::stressAveragedDissipation(const Vector& dOld, const Vector& dNew,
                                              double alpha1) const {
-  const auto x = layout_.gather(dNew, DofLayout::Slot::Current);
-  const auto xOld = layout_.gather(dOld, DofLayout::Slot::Previous);
+  const auto displacement = layout_.gather(dNew, DofLayout::Slot::Current);
+  const auto previousDisplacement = layout_.gather(dOld, DofLayout::Slot::Previous);
   const auto ends = links_.ends;
   const auto sections = links_.sections;
   const auto states = links_.state;
@@ -260,8 +262,8 @@ double LinkSystem::stressAveragedDissipation(const Vector& dOld, const Vector& d
         if (states(k) != (link_state::kIntact | link_state::kCountsEnergy))
           return;
         double dofs[6], old[6];
-        gatherDofs(ends(k), x, dofs);
-        gatherDofs(ends(k), xOld, old);
+        gatherDofs(ends(k), displacement, dofs);
+        gatherDofs(ends(k), previousDisplacement, old);
         sum += fracsim::stressAveragedDissipation(sections(k), old, dofs, alpha1);
       },
       dissipation);

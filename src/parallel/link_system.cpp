@@ -60,12 +60,13 @@ LocalLinks localLinksOf(const Lattice& lattice, const Material& material,
   auto stateHost = Kokkos::create_mirror_view(links.state);
   for (int i = 0; i < count; ++i) {
     const int k = links.ids[i];
-    endsHost(i) = {layout.localIndex(lattice.linkNode1[k]), layout.localIndex(lattice.linkNode2[k])};
+    endsHost(i) = {layout.localIndex(lattice.linkNode1[k]),
+                   layout.localIndex(lattice.linkNode2[k])};
     const double angle = lattice.linkOrientation(k);
     geometryHost(i) = {lattice.linkLength(k), std::cos(angle), std::sin(angle),
                        lattice.facetLength[k]};
-    stateHost(i) = link_state::kIntact |
-                   (owner[lattice.linkNode1[k]] == rank ? link_state::kCountsEnergy : 0);
+    stateHost(i) =
+        link_state::kIntact | (owner[lattice.linkNode1[k]] == rank ? link_state::kCountsEnergy : 0);
   }
   Kokkos::deep_copy(links.ends, endsHost);
   Kokkos::deep_copy(geometry, geometryHost);
@@ -84,7 +85,8 @@ LinkSystem::LinkSystem(const Lattice& lattice, const Material& material,
       layout_(owner, linkedGhosts(lattice, owner, comm->getRank()), comm),
       links_(localLinksOf(lattice, material, owner, layout_)), constraints_(layout_),
       jacobian_(layout_, links_.ends) {
-  halfAngles_ = Kokkos::View<HalfAngle*, DeviceType>("node half angles", layout_.localNodes().size());
+  halfAngles_ =
+      Kokkos::View<HalfAngle*, DeviceType>("node half angles", layout_.localNodes().size());
   failureList_ = Kokkos::View<Failure*, DeviceType>("failing links", 64);
   failureCount_ = Kokkos::View<int, DeviceType>("failing link count");
   const double E = material.youngsModulus;
@@ -150,7 +152,8 @@ bool LinkSystem::addContactCouplings() {
     nodes.insert(nodes.end(), pair.begin(), pair.end());
   }
   layout_.addGhosts(nodes);
-  halfAngles_ = Kokkos::View<HalfAngle*, DeviceType>("node half angles", layout_.localNodes().size());
+  halfAngles_ =
+      Kokkos::View<HalfAngle*, DeviceType>("node half angles", layout_.localNodes().size());
   constraints_.followLayout(layout_);
   if (!constraints_.globalFlags().empty())
     contact_->setConstrainedDofs(constraints_.globalFlags());
@@ -172,8 +175,8 @@ void LinkSystem::setConstrainedDofs(const std::vector<char>& constrained, double
 void LinkSystem::setBrokenLinks(const std::vector<char>& broken) {
   auto host = Kokkos::create_mirror_view_and_copy(Kokkos::HostSpace(), links_.state);
   for (std::size_t i = 0; i < links_.ids.size(); ++i)
-    host(i) = broken[links_.ids[i]] ? host(i) & ~link_state::kIntact
-                                    : host(i) | link_state::kIntact;
+    host(i) =
+        broken[links_.ids[i]] ? host(i) & ~link_state::kIntact : host(i) | link_state::kIntact;
   Kokkos::deep_copy(links_.state, host);
   if (contact_)
     contact_->setBrokenLinks(broken);

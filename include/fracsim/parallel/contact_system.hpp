@@ -71,8 +71,9 @@ public:
   /// The committed friction slips of every rank's pairs, by pair key, in key order
   /// (collective): what a checkpoint keeps.
   void committedSlips(std::vector<std::uint64_t>& pairs, std::vector<double>& slips) const;
-  /// The committed potential and the slip dissipation so far [J].
+  /// The contact potential at the last commit() [J]: what a checkpoint keeps.
   double committedPotential() const { return committedPotential_; }
+  /// The slip dissipation committed so far [J].
   double dissipated() const { return dissipated_; }
   /// Takes back a checkpointed state: the committed slips and energies, and the committed
   /// displacements of the surface cells from `displacement` (3 per global node).
@@ -84,12 +85,13 @@ public:
   /// Potential of the last commit() plus all the slip dissipation committed so far: the
   /// `contact` column of energy.csv [J].
   double energy() const { return committedPotential_ + dissipated_; }
-  /// Touching pairs of the last addForce() on this rank (global node ids, each pair once on the
-  /// rank that owns its first cell) and their overlap areas [m^2].
+  /// A touching pair of cells and how much they overlap.
   struct Touch {
-    int a = 0, b = 0;
-    double area = 0.0;
+    int a = 0, b = 0;  ///< global node ids, a < b
+    double area = 0.0; ///< overlap area [m^2]
   };
+  /// Touching pairs of the last addForce() on this rank, each pair once on the rank that owns
+  /// its first cell.
   const std::vector<Touch>& touches() const { return touches_; }
   /// Number of surface cells (those that can touch).
   int numSurfaceCells() const { return static_cast<int>(surface_.size()); }

@@ -41,10 +41,10 @@ struct LinkGeometry {
 /// The sections of the local links as the physics takes them, made from their stored geometry
 /// when a kernel asks, by the lattice's own section formulas (so bit for bit its values).
 struct LinkSections {
-  Kokkos::View<const LinkGeometry*, DeviceType> geometry;
-  double youngsModulus = 0.0; ///< E [Pa]
-  double shearModulus = 0.0;  ///< G kappa [Pa]
-  double thickness = 0.0;     ///< t [m]
+  Kokkos::View<const LinkGeometry*, DeviceType> geometry; ///< per local link
+  double youngsModulus = 0.0;                             ///< E [Pa]
+  double shearModulus = 0.0;                              ///< G kappa [Pa]
+  double thickness = 0.0;                                 ///< t [m]
 
   /// The section of local link k.
   KOKKOS_INLINE_FUNCTION LinkSection operator()(int k) const {
@@ -71,10 +71,10 @@ constexpr unsigned char kCountsEnergy = 2; ///< this rank owns the link and book
 struct LocalLinks {
   std::vector<int> ids;      ///< global ids of the links touching an owned node, sorted
   std::vector<int> ownedIds; ///< global ids of the links whose first node is owned
-  Kokkos::View<LinkEnds*, DeviceType> ends;                ///< local node indices
-  LinkSections sections;                                   ///< reference geometry, stiffness
-  Kokkos::View<unsigned char*, DeviceType> state;          ///< link_state bits
-  Kokkos::View<LinkThresholds*, DeviceType> thresholds;    ///< eps_cr, psi_cr
+  Kokkos::View<LinkEnds*, DeviceType> ends;             ///< local node indices
+  LinkSections sections;                                ///< reference geometry, stiffness
+  Kokkos::View<unsigned char*, DeviceType> state;       ///< link_state bits
+  Kokkos::View<LinkThresholds*, DeviceType> thresholds; ///< eps_cr, psi_cr
 
   /// How many links this rank computes.
   int size() const { return static_cast<int>(ids.size()); }
