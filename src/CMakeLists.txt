@@ -27,11 +27,10 @@ add_library(fracsim_core SHARED
   loads/time_function.cpp
   parallel/communicator.cpp
   parallel/contact_system.cpp
-  parallel/critical_step_bound.cpp
   parallel/dof_constraints.cpp
   parallel/dof_layout.cpp
   parallel/jacobian_graph.cpp
-  parallel/link_forces.cpp
+  parallel/link_kernels.cpp
   parallel/link_system.cpp
   parallel/partition.cpp
   physics/contact.cpp
