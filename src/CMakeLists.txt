@@ -3,6 +3,7 @@
 add_library(fracsim_core SHARED
   app/failure.cpp
   app/simulation.cpp
+  base/mpi.cpp
   base/parameters.cpp
   base/run_times.cpp
   base/stop_signals.cpp
@@ -27,6 +28,10 @@ add_library(fracsim_core SHARED
   model/input_deck.cpp
   model/model.cpp
   parallel/contact_system.cpp
+  parallel/dof_constraints.cpp
+  parallel/dof_layout.cpp
+  parallel/jacobian_graph.cpp
+  parallel/link_kernels.cpp
   parallel/link_system.cpp
   parallel/partition.cpp
   physics/contact.cpp

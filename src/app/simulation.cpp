@@ -3,6 +3,7 @@
 #include "fracsim/app/failure.hpp"
 #include "fracsim/base/stop_signals.hpp"
 #include "fracsim/base/errors.hpp"
+#include "fracsim/base/mpi.hpp"
 #include "fracsim/io/checkpoint.hpp"
 #include "fracsim/io/field_writer.hpp"
 #include "fracsim/io/histories.hpp"
@@ -30,16 +31,6 @@
 #include <memory>
 
 namespace fracsim {
-
-namespace {
-
-int rankOf(MPI_Comm comm) {
-  int rank = 0;
-  MPI_Comm_rank(comm, &rank);
-  return rank;
-}
-
-} // namespace
 
 int runDeck(const std::string& deckPath, MPI_Comm comm, std::ostream& log,
             std::ostream* progressStream, bool inPlace, const std::string& restartPath) {
