@@ -3,6 +3,7 @@
 
 #include "fracsim/physics/reissner_link.hpp"
 
+#include <Sacado.hpp>
 #include <gtest/gtest.h>
 
 #include <cmath>
@@ -72,6 +73,70 @@ void timoshenkoStiffness(const LinkSection& link, double k[36]) {
 }
 
 } // namespace
+
+TEST(ReissnerLink, SharedStrainsAreTheDirectorsDottedWithTheChord) {
+  // MODEL.md section 2 written the other way round: with the chord phi = e + D / l and the
+  // directors t1 = (cos pb) e + (sin pb) n, t2 = -(sin pb) e + (cos pb) n in global components,
+  // Sigma = t1.phi - 1 and Gamma = t2.phi; the shared function takes cos(pb) - 1 instead.
+  std::mt19937_64 rng(5);
+  std::uniform_real_distribution<double> uniform(-1.0, 1.0);
+  for (int trial = 0; trial < 50; ++trial) {
+    const LinkSection link = section(3.0 * uniform(rng));
+    const double dx = 0.3 * link.length * uniform(rng), dy = 0.3 * link.length * uniform(rng);
+    const double dpsi = 2.0 * uniform(rng), pb = 3.0 * uniform(rng);
+    const double ex = link.axisX, ey = link.axisY, c = std::cos(pb), s = std::sin(pb);
+    const double phiX = ex + dx / link.length, phiY = ey + dy / link.length;
+    const double t1x = c * ex - s * ey, t1y = c * ey + s * ex, t2x = -s * ex - c * ey,
+                 t2y = -s * ey + c * ex;
+    const LinkStrains e = reissnerStrains(link, dx, dy, dpsi, c - 1.0, s);
+    EXPECT_NEAR(e.axial, t1x * phiX + t1y * phiY - 1.0, 1e-14) << trial;
+    EXPECT_NEAR(e.shear, t2x * phiX + t2y * phiY, 1e-14) << trial;
+    EXPECT_NEAR(e.curvature, dpsi / link.length, 1e-14 * std::abs(dpsi / link.length)) << trial;
+  }
+}
+
+TEST(ReissnerLink, SharedStrainsDifferentiatedBySacadoGiveTheDirectorsOverTheLength) {
+  // dSigma/dD = t1 / l and dGamma/dD = t2 / l at fixed pb; dK/dpsi2 = 1 / l.
+  using Fad = Sacado::Fad::SFad<double, 3>;
+  const LinkSection link = section(0.8);
+  const double pb = 0.6, c = std::cos(pb), s = std::sin(pb), ex = link.axisX, ey = link.axisY;
+  const Fad dx(3, 0, 1e-4), dy(3, 1, -2e-4), dpsi(3, 2, 0.1);
+  const auto e = reissnerStrains<Fad>(link, dx, dy, dpsi, Fad(c - 1.0), Fad(s));
+  const double l = link.length;
+  EXPECT_NEAR(e.axial.dx(0), (c * ex - s * ey) / l, 1e-12 / l);
+  EXPECT_NEAR(e.axial.dx(1), (c * ey + s * ex) / l, 1e-12 / l);
+  EXPECT_NEAR(e.shear.dx(0), (-s * ex - c * ey) / l, 1e-12 / l);
+  EXPECT_NEAR(e.shear.dx(1), (-s * ey + c * ex) / l, 1e-12 / l);
+  EXPECT_NEAR(e.curvature.dx(2), 1.0 / l, 1e-12 / l);
+  EXPECT_EQ(e.axial.dx(2), 0.0);
+  EXPECT_EQ(reissnerStrains(link, 1e-4, -2e-4, 0.1, c - 1.0, s).axial, e.axial.val());
+}
+
+TEST(ReissnerLink, EveryFormOfTheLinkTakesTheSameStrainsToTheLastBit) {
+  // linkStrains, the general force and the closed-form force of the kernels all use
+  // reissnerStrains(): given the same cos(pb) - 1 and sin(pb) their strains are equal.
+  std::mt19937_64 rng(13);
+  std::uniform_real_distribution<double> uniform(-1.0, 1.0);
+  for (int trial = 0; trial < 50; ++trial) {
+    const LinkSection link = section(3.0 * uniform(rng));
+    double d[6], f[6];
+    for (int i = 0; i < 6; ++i)
+      d[i] = (i % 3 == 2 ? 1.0 : 0.2 * link.length) * uniform(rng);
+    LinkStrains general;
+    linkForce(link, d, f, &general);
+    const LinkStrains direct = linkStrains(link, d);
+    EXPECT_EQ(direct.axial, general.axial);
+    EXPECT_EQ(direct.shear, general.shear);
+    EXPECT_EQ(direct.curvature, general.curvature);
+    // Node rotations of zero make the half angles exact: cos(pb) - 1 = 0 and sin(pb) = 0.
+    d[2] = d[5] = 0.0;
+    LinkStrains closed;
+    linkForce(link, d, halfAngle(0.0), halfAngle(0.0), f, &closed);
+    const LinkStrains zero = linkStrains(link, d);
+    EXPECT_EQ(closed.axial, zero.axial);
+    EXPECT_EQ(closed.shear, zero.shear);
+  }
+}
 
 TEST(ReissnerLink, RigidTranslationAndFiniteRotationsGiveZeroStrainAndForce) {
   for (double angle : {0.0, 0.7, 2.0, -2.9}) {

@@ -28,12 +28,34 @@ struct LinkSection {
   double bendingStiffness = 0.0; ///< EI [N m^2]
 };
 
-/// The strain measures of MODEL.md section 2, constant along the link.
-struct LinkStrains {
-  double axial = 0.0;     ///< Sigma [-]
-  double shear = 0.0;     ///< Gamma [-]
-  double curvature = 0.0; ///< K [1/m]
+/// The strain measures of MODEL.md section 2, constant along the link, for double or a Sacado
+/// scalar (whose derivatives give the energy-decaying scheme its Jacobian).
+template <class T> struct BasicLinkStrains {
+  T axial = T(0.0);     ///< Sigma [-]
+  T shear = T(0.0);     ///< Gamma [-]
+  T curvature = T(0.0); ///< K [1/m]
 };
+
+/// The strains of a link in doubles, as the force kernels and the fracture criterion take them.
+using LinkStrains = BasicLinkStrains<double>;
+
+/// The strains of a link from the relative motion of its ends, (dx, dy) = (u2 - u1, v2 - v1) [m]
+/// and rotationDifference = psi2 - psi1 [rad], and from cos(pb) - 1 and sin(pb) of its mean
+/// rotation pb, which the callers get their own way (library or the nodes' half angles).
+/// Every form of the link (strains, force, tangent, closed-form force) takes its strains from
+/// here, so that they agree to the last bit. Forced inline: GCC would otherwise not inline it
+/// early, and then no longer inline linkForceAndTangent() into the assembly kernels.
+template <class T>
+KOKKOS_FORCEINLINE_FUNCTION BasicLinkStrains<T> reissnerStrains(const LinkSection& link, T dx, T dy,
+                                                                T rotationDifference,
+                                                                T meanCosineMinusOne, T meanSine) {
+  const double ex = link.axisX, ey = link.axisY, inverseLength = 1.0 / link.length;
+  const T a = (ex * dx + ey * dy) * inverseLength;
+  const T b = (-ey * dx + ex * dy) * inverseLength;
+  const T c = 1.0 + meanCosineMinusOne;
+  return {meanCosineMinusOne + c * a + meanSine * b, -meanSine * (1.0 + a) + c * b,
+          rotationDifference * inverseLength};
+}
 
 /// cos(x) - 1 without cancellation: the axial strain of a link then keeps its relative accuracy
 /// at any size, so that small vibrations converge to round-off of their own amplitude.
@@ -86,13 +108,9 @@ KOKKOS_INLINE_FUNCTION HalfAngle halfAngle(double psi) {
 
 /// Strains of a link whose dofs are d = (u1, v1, psi1, u2, v2, psi2).
 KOKKOS_INLINE_FUNCTION LinkStrains linkStrains(const LinkSection& link, const double d[6]) {
-  const double dx = d[3] - d[0], dy = d[4] - d[1];
-  const double a = (link.axisX * dx + link.axisY * dy) / link.length;
-  const double b = (-link.axisY * dx + link.axisX * dy) / link.length;
   const double meanRotation = 0.5 * (d[2] + d[5]);
-  const double c = std::cos(meanRotation), s = std::sin(meanRotation);
-  return {cosineMinusOne(meanRotation) + c * a + s * b, -s * (1.0 + a) + c * b,
-          (d[5] - d[2]) / link.length};
+  return reissnerStrains(link, d[3] - d[0], d[4] - d[1], d[5] - d[2], cosineMinusOne(meanRotation),
+                         std::sin(meanRotation));
 }
 
 /// Stored energy W = l/2 (EA Sigma^2 + GA_s Gamma^2 + EI K^2) [J].
@@ -114,14 +132,11 @@ struct LinkGradients {
 /// linkGradients() with cos(pb) - 1 and sin(pb) of the mean rotation given.
 KOKKOS_INLINE_FUNCTION void linkGradients(const LinkSection& link, const double d[6], double cm1,
                                           double s, LinkGradients& out) {
-  const double dx = d[3] - d[0], dy = d[4] - d[1];
   const double ex = link.axisX, ey = link.axisY, inverseLength = 1.0 / link.length;
-  const double a = (ex * dx + ey * dy) * inverseLength;
-  const double b = (-ey * dx + ex * dy) * inverseLength;
   const double c = 1.0 + cm1;
-  const double axial = cm1 + c * a + s * b;
-  const double shear = -s * (1.0 + a) + c * b;
-  out.strains = {axial, shear, (d[5] - d[2]) * inverseLength};
+  const LinkStrains strains = reissnerStrains(link, d[3] - d[0], d[4] - d[1], d[5] - d[2], cm1, s);
+  const double axial = strains.axial, shear = strains.shear;
+  out.strains = strains;
   // t1 = c e + s n and t2 = -s e + c n in global components, divided by l.
   const double t1x = (c * ex - s * ey) * inverseLength, t1y = (c * ey + s * ex) * inverseLength;
   const double t2x = (-s * ex - c * ey) * inverseLength, t2y = (-s * ey + c * ex) * inverseLength;
@@ -188,12 +203,9 @@ KOKKOS_INLINE_FUNCTION LinkForceTerms linkForceTerms(const LinkSection& link, do
   const double s =
       first.sine * (1.0 + second.cosineMinusOne) + (1.0 + first.cosineMinusOne) * second.sine;
   const double c = 1.0 + cm1;
-  const double dx = u2 - u1, dy = v2 - v1;
-  const double ex = link.axisX, ey = link.axisY, inverseLength = 1.0 / link.length;
-  const double a = (ex * dx + ey * dy) * inverseLength;
-  const double b = (-ey * dx + ex * dy) * inverseLength;
+  const double ex = link.axisX, ey = link.axisY;
   LinkForceTerms t;
-  t.strains = {cm1 + c * a + s * b, -s * (1.0 + a) + c * b, (psi2 - psi1) * inverseLength};
+  t.strains = reissnerStrains(link, u2 - u1, v2 - v1, psi2 - psi1, cm1, s);
   const double normal = link.axialStiffness * t.strains.axial;
   const double shearForce = link.shearStiffness * t.strains.shear;
   t.moment = link.bendingStiffness * t.strains.curvature;
