@@ -23,6 +23,7 @@ endfunction()
 
 fracsim_unit_test(geometry_test geometry_test.cpp)
 fracsim_unit_test(reissner_link_test reissner_link_test.cpp)
+fracsim_unit_test(rigid_motion_test rigid_motion_test.cpp)
 fracsim_unit_test(lattice_file_test lattice_file_test.cpp)
 fracsim_unit_test(input_test input_test.cpp)
 fracsim_unit_test(output_test output_test.cpp MPI)

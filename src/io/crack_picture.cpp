@@ -1,5 +1,7 @@
 #include "fracsim/io/crack_picture.hpp"
 
+#include "fracsim/physics/rigid_motion.hpp"
+
 #include <cairo.h>
 
 #include <algorithm>
@@ -15,11 +17,9 @@ namespace {
 Point2 moved(const Lattice& lattice, const std::vector<double>& d, int c, const Point2& vertex,
              double magnification) {
   const double psi = magnification * d[3 * static_cast<std::size_t>(c) + 2];
-  const double cs = std::cos(psi), sn = std::sin(psi);
-  const Point2& X = lattice.nucleus[c];
-  const double rx = vertex.x - X.x, ry = vertex.y - X.y;
-  return {X.x + magnification * d[3 * static_cast<std::size_t>(c)] + cs * rx - sn * ry,
-          X.y + magnification * d[3 * static_cast<std::size_t>(c) + 1] + sn * rx + cs * ry};
+  return placedVertex(
+      lattice.nucleus[c], vertex, magnification * d[3 * static_cast<std::size_t>(c)],
+      magnification * d[3 * static_cast<std::size_t>(c) + 1], std::cos(psi), std::sin(psi));
 }
 
 /// The end points of the facet that link k crosses: the edge of its first cell whose two

@@ -1,6 +1,7 @@
 #include "fracsim/io/field_writer.hpp"
 
 #include "fracsim/input_error.hpp"
+#include "fracsim/physics/rigid_motion.hpp"
 
 #include <hdf5.h>
 
@@ -365,12 +366,13 @@ void FieldWriter::write(const FieldStep& step) {
       [&](long long first, long long count, double* values) {
         s.forEachVertex(
             first, count, [&](long long v, std::size_t c, const Point2& centre, const Point2& p) {
-              const Point2 r{p.x - centre.x, p.y - centre.y}; // the vertex's arm from the nucleus
-              const double psi = step.displacement[3 * c + 2], co = std::cos(psi),
-                           si = std::sin(psi);
+              const double psi = step.displacement[3 * c + 2];
+              const Point2 shift =
+                  vertexDisplacement(centre, p, step.displacement[3 * c],
+                                     step.displacement[3 * c + 1], std::cos(psi), std::sin(psi));
               double* row = values + 3 * (v - first);
-              row[0] = step.displacement[3 * c] + (co - 1.0) * r.x - si * r.y;
-              row[1] = step.displacement[3 * c + 1] + si * r.x + (co - 1.0) * r.y;
+              row[0] = shift.x;
+              row[1] = shift.y;
               row[2] = 0.0;
             });
       });

@@ -1,5 +1,7 @@
 #include "fracsim/physics/polygon_contact.hpp"
 
+#include "fracsim/physics/rigid_motion.hpp"
+
 #include <algorithm>
 #include <cmath>
 
@@ -34,10 +36,8 @@ ClipPoint crossing(const ClipPoint& s, const ClipPoint& e, double sideS, double 
 
 void placeCell(const CellPose& cell, Point2* out) {
   const double c = std::cos(cell.psi), s = std::sin(cell.psi);
-  for (int k = 0; k < cell.count; ++k) {
-    const double rx = cell.vertices[k].x - cell.nucleus.x, ry = cell.vertices[k].y - cell.nucleus.y;
-    out[k] = {cell.nucleus.x + cell.u + c * rx - s * ry, cell.nucleus.y + cell.v + s * rx + c * ry};
-  }
+  for (int k = 0; k < cell.count; ++k)
+    out[k] = placedVertex(cell.nucleus, cell.vertices[k], cell.u, cell.v, c, s);
 }
 
 bool separatedAlongCentres(const PlacedCell& a, const PlacedCell& b) {
