@@ -15,6 +15,7 @@
 #include "fracsim/io/run_times.hpp"
 #include "fracsim/parallel/link_system.hpp"
 #include "fracsim/parallel/partition.hpp"
+#include "fracsim/physics/parameter_lists.hpp"
 #include "fracsim/registry.hpp"
 #include "fracsim/time/fracture_state.hpp"
 #include "fracsim/time/integrator.hpp"

@@ -5,9 +5,7 @@
 #include "fracsim/io/output_settings.hpp"
 #include "fracsim/io/parameters.hpp"
 #include "fracsim/loads/conditions.hpp"
-#include "fracsim/physics/contact.hpp"
-#include "fracsim/physics/fracture.hpp"
-#include "fracsim/physics/material.hpp"
+#include "fracsim/physics/parameter_lists.hpp"
 #include "fracsim/time/integrator_parameters.hpp"
 
 #include <Teuchos_XMLParameterListHelpers.hpp>

@@ -1,6 +1,7 @@
 #include "fracsim/physics/material.hpp"
 
 #include "fracsim/io/parameters.hpp"
+#include "fracsim/physics/parameter_lists.hpp"
 
 namespace fracsim {
 

@@ -1,8 +1,7 @@
 #pragma once
 // Parameters of the penalty contact between unlinked cells (MODEL.md section 4); the law is in
-// physics/polygon_contact.hpp, the search and assembly in parallel/contact_system.hpp.
-
-#include <Teuchos_ParameterList.hpp>
+// physics/polygon_contact.hpp, the search and assembly in parallel/contact_system.hpp, the deck's
+// Contact list in physics/parameter_lists.hpp.
 
 namespace fracsim {
 
@@ -12,11 +11,5 @@ struct ContactParameters {
   double penaltyStiffness = 0.0;    ///< k_p [N/m^3]; 0: from the links' stiffness
   double frictionCoefficient = 0.0; ///< Coulomb mu [-]
 };
-
-/// The valid Contact list.
-Teuchos::ParameterList contactValidParameters();
-
-/// The contact settings of a validated Contact list.
-ContactParameters readContactParameters(const Teuchos::ParameterList& list);
 
 } // namespace fracsim

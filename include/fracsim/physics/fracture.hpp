@@ -1,10 +1,10 @@
 #pragma once
-// The brittle link-failure criterion of MODEL.md section 3 and its random thresholds.
+// The brittle link-failure criterion of MODEL.md section 3 and its random thresholds; the deck's
+// Fracture list is in physics/parameter_lists.hpp.
 
 #include "fracsim/physics/reissner_link.hpp"
 
 #include <Kokkos_Macros.hpp>
-#include <Teuchos_ParameterList.hpp>
 
 #include <cmath>
 #include <cstdint>
@@ -58,11 +58,5 @@ KOKKOS_INLINE_FUNCTION bool fractureIndexMayReachOne(const LinkStrains& e, doubl
 /// number of ranks or on the order of the links.
 void drawThresholds(const FractureParameters& parameters, int numLinks,
                     std::vector<double>& criticalStrain, std::vector<double>& criticalRotation);
-
-/// The valid Fracture list.
-Teuchos::ParameterList fractureValidParameters();
-
-/// The fracture parameters of a validated Fracture list.
-FractureParameters readFractureParameters(const Teuchos::ParameterList& list);
 
 } // namespace fracsim

@@ -1,7 +1,6 @@
 #pragma once
-// Elastic constants of the links and density of the cells (MODEL.md section 1).
-
-#include <Teuchos_ParameterList.hpp>
+// Elastic constants of the links and density of the cells (MODEL.md section 1); the deck's
+// Material list is in physics/parameter_lists.hpp.
 
 namespace fracsim {
 
@@ -12,11 +11,5 @@ struct Material {
   double density = 0.0;         ///< rho [kg/m^3]
   double shearCorrection = 1.0; ///< kappa: shear area A_s = kappa A
 };
-
-/// The valid Material list.
-Teuchos::ParameterList materialValidParameters();
-
-/// The material of a validated Material list.
-Material readMaterial(const Teuchos::ParameterList& list);
 
 } // namespace fracsim
