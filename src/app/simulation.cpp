@@ -44,7 +44,7 @@ Model setUpModel(Teuchos::ParameterList deck, const std::string& deckDirectory) 
   model.conditions = readConditions(deck, model.lattice, kDeckRoot);
   model.time = readTimeSettings(deck.sublist("Time Integrator"), kDeckRoot + "/Time Integrator");
   model.output = readOutputSettings(deck.sublist("Output"), model.lattice, kDeckRoot + "/Output");
-  model.deck = std::move(deck);
+  model.deck = deck; // a copy: Teuchos::ParameterList has no move assignment
   model.deck.setName(kDeckRoot);
   return model;
 }

@@ -13,33 +13,34 @@ double Lattice::linkSecondMoment(int k) const {
   return sectionSecondMoment(facetLength[k], thickness);
 }
 
-double polygonArea(const Point2* v, int n) {
+double polygonArea(const Point2* vertices, int count) {
   double twiceArea = 0.0;
-  for (int k = 0; k < n; ++k) {
-    const Point2& a = v[k];
-    const Point2& b = v[(k + 1) % n];
+  for (int k = 0; k < count; ++k) {
+    const Point2& a = vertices[k];
+    const Point2& b = vertices[(k + 1) % count];
     twiceArea += a.x * b.y - b.x * a.y;
   }
   return 0.5 * twiceArea;
 }
 
-double polygonPolarMoment(const Point2* v, int n, const Point2& origin) {
+double polygonPolarMoment(const Point2* vertices, int count, const Point2& origin) {
   // Green's theorem on the triangles (origin, a, b): exact for any simple polygon.
   double sum = 0.0;
-  for (int k = 0; k < n; ++k) {
-    const double ax = v[k].x - origin.x, ay = v[k].y - origin.y;
-    const double bx = v[(k + 1) % n].x - origin.x, by = v[(k + 1) % n].y - origin.y;
+  for (int k = 0; k < count; ++k) {
+    const double ax = vertices[k].x - origin.x, ay = vertices[k].y - origin.y;
+    const double bx = vertices[(k + 1) % count].x - origin.x,
+                 by = vertices[(k + 1) % count].y - origin.y;
     const double cross = ax * by - bx * ay;
     sum += cross * (ax * ax + ax * bx + bx * bx + ay * ay + ay * by + by * by);
   }
   return sum / 12.0;
 }
 
-Point2 polygonCentroid(const Point2* v, int n) {
+Point2 polygonCentroid(const Point2* vertices, int count) {
   double twiceArea = 0.0, cx = 0.0, cy = 0.0;
-  for (int k = 0; k < n; ++k) {
-    const Point2& a = v[k];
-    const Point2& b = v[(k + 1) % n];
+  for (int k = 0; k < count; ++k) {
+    const Point2& a = vertices[k];
+    const Point2& b = vertices[(k + 1) % count];
     const double cross = a.x * b.y - b.x * a.y;
     twiceArea += cross;
     cx += (a.x + b.x) * cross;

@@ -66,13 +66,13 @@ EnergyHistory::EnergyHistory(const std::string& path, bool active)
             "time,kinetic,stored,contact,external_work,damping,fracture,numerical,balance_error",
             active) {}
 
-void EnergyHistory::write(double time, const EnergyTerms& e) {
+void EnergyHistory::write(double time, const EnergyTerms& terms) {
   if (first_) {
-    initialEnergy_ = e.held();
+    initialEnergy_ = terms.held();
     first_ = false;
   }
-  file_.row({time, e.kinetic, e.stored, e.contact, e.externalWork, e.damping, e.fracture,
-             e.numerical, e.balanceError(initialEnergy_)});
+  file_.row({time, terms.kinetic, terms.stored, terms.contact, terms.externalWork, terms.damping,
+             terms.fracture, terms.numerical, terms.balanceError(initialEnergy_)});
 }
 
 void EnergyHistory::continueFrom(const std::string& previous, double until, double period) {

@@ -26,6 +26,8 @@ public:
       : check_(std::move(check)), description_(std::move(description)),
         choices_(std::move(choices)) {}
 
+  // The const return is Teuchos::ParameterEntryValidator's signature.
+  // NOLINTNEXTLINE(readability-const-return-type)
   const std::string getXMLTypeName() const override { return "fracsimCheckValidator"; }
 
   void printDoc(const std::string& doc, std::ostream& out) const override {

@@ -63,6 +63,8 @@ void RunTimes::report(std::ostream& log, MPI_Comm comm, long links, long steps) 
   char line[160];
   // What ran the kernels, for whoever compares throughputs (Tpetra's default node runs on
   // Kokkos' default execution space).
+  // Through an instance: concurrency() is static for some backends only.
+  // NOLINTNEXTLINE(readability-static-accessed-through-instance)
   const int threads = Kokkos::DefaultExecutionSpace().concurrency();
   std::snprintf(line, sizeof line,
                 "fracsim: Kokkos backend %s, %d thread%s per rank, %d MPI rank%s\n",

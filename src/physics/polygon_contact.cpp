@@ -34,10 +34,10 @@ ClipPoint crossing(const ClipPoint& s, const ClipPoint& e, double sideS, double 
 
 } // namespace
 
-void placeCell(const CellPose& cell, Point2* out) {
-  const double c = std::cos(cell.psi), s = std::sin(cell.psi);
-  for (int k = 0; k < cell.count; ++k)
-    out[k] = placedVertex(cell.nucleus, cell.vertices[k], cell.u, cell.v, c, s);
+void placeCell(const CellPose& pose, Point2* out) {
+  const double c = std::cos(pose.psi), s = std::sin(pose.psi);
+  for (int k = 0; k < pose.count; ++k)
+    out[k] = placedVertex(pose.nucleus, pose.vertices[k], pose.u, pose.v, c, s);
 }
 
 bool separatedAlongCentres(const PlacedCell& a, const PlacedCell& b) {
