@@ -2,6 +2,7 @@
 
 #include "fracsim/geometry/geometry_source.hpp"
 #include "fracsim/model/input_deck.hpp"
+#include "fracsim/physics/parameter_lists.hpp"
 
 namespace fracsim {
 
@@ -18,7 +19,7 @@ Model setUpModel(Teuchos::ParameterList deck, const std::string& deckDirectory) 
   model.time = readTimeSettings(deck.sublist("Time Integrator"), kDeckRoot + "/Time Integrator");
   model.stepper = createStepper(deck.sublist("Time Integrator"));
   model.output = readOutputSettings(deck.sublist("Output"), model.lattice, kDeckRoot + "/Output");
-  model.deck = std::move(deck);
+  model.deck = deck; // a copy: Teuchos::ParameterList has no move assignment
   model.deck.setName(kDeckRoot);
   return model;
 }

@@ -1,5 +1,7 @@
 #include "fracsim/physics/polygon_contact.hpp"
 
+#include "fracsim/physics/rigid_motion.hpp"
+
 #include <algorithm>
 #include <cmath>
 
@@ -32,12 +34,10 @@ ClipPoint crossing(const ClipPoint& s, const ClipPoint& e, double sideS, double 
 
 } // namespace
 
-void placeCell(const CellPose& cell, Point2* out) {
-  const double c = std::cos(cell.psi), s = std::sin(cell.psi);
-  for (int k = 0; k < cell.count; ++k) {
-    const double rx = cell.vertices[k].x - cell.nucleus.x, ry = cell.vertices[k].y - cell.nucleus.y;
-    out[k] = {cell.nucleus.x + cell.u + c * rx - s * ry, cell.nucleus.y + cell.v + s * rx + c * ry};
-  }
+void placeCell(const CellPose& pose, Point2* out) {
+  const double c = std::cos(pose.psi), s = std::sin(pose.psi);
+  for (int k = 0; k < pose.count; ++k)
+    out[k] = placedVertex(pose.nucleus, pose.vertices[k], pose.u, pose.v, c, s);
 }
 
 bool separatedAlongCentres(const PlacedCell& a, const PlacedCell& b) {

@@ -1,5 +1,5 @@
 #pragma once
-// The algorithmic internal force of the energy-decaying scheme (MODEL.md section 5) for one link
+// The algorithmic internal force of the energy-decaying scheme (docs/model.md, "Energy Decaying") for one link
 // over one step d_old -> d_new, templated on the scalar of d_new so that a Sacado forward-mode
 // derivative gives its exact Jacobian.
 //
