@@ -13,8 +13,8 @@
 //     dominated by its mass term; the default from 1 500 dofs on), 2: CG + MueLu, 3: GMRES +
 //     MueLu, 4: KLU2 (one rank only; the default below 1 500 dofs).
 
-#include "fracsim/base/floating_point.hpp"
 #include "fracsim/app/simulation.hpp"
+#include "fracsim/base/floating_point.hpp"
 
 #include "mpi_benchmark_main.hpp"
 #include <Tpetra_Core.hpp>

@@ -4,8 +4,8 @@
 // two cells that collide elastically (penetration against the spring-mass solution, energy kept
 // to 1 %), and a notched bar whose crack closes in compression and carries the load again.
 
-#include "fracsim/geometry/geometry_source.hpp"
 #include "fracsim/base/parameters.hpp"
+#include "fracsim/geometry/geometry_source.hpp"
 #include "fracsim/parallel/contact_system.hpp"
 #include "fracsim/physics/polygon_contact.hpp"
 

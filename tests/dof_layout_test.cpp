@@ -3,9 +3,9 @@
 // prescribed rows are the ones a hand count of the layout gives. On 1 and 2 ranks, with the
 // nodes dealt out in turn (a layout Tpetra cannot store as a contiguous map).
 
+#include "fracsim/geometry/dof_numbering.hpp"
 #include "fracsim/parallel/dof_constraints.hpp"
 #include "fracsim/parallel/dof_layout.hpp"
-#include "fracsim/geometry/dof_numbering.hpp"
 
 #include <Teuchos_DefaultMpiComm.hpp>
 #include <gtest/gtest.h>

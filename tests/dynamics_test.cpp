@@ -3,8 +3,8 @@
 // critical step of central differences, energy conservation of Newmark on a linear lattice, and the
 // energy of a link whirling about a pin (large rotations) for the energy-decaying scheme.
 
-#include "fracsim/base/stop_signals.hpp"
 #include "fracsim/app/simulation.hpp"
+#include "fracsim/base/stop_signals.hpp"
 
 #include "two_node_decks.hpp"
 
@@ -178,8 +178,8 @@ TEST_P(OscillatorTest, HistoryEqualsTheSchemesRecurrence) {
   const auto& [scheme, wdt] = GetParam();
   const double w = std::sqrt(kStiffness / kMass), dt = wdt / w;
   const int steps = 60;
-  const fs::path dir = dynamicsScratch("oscillator_" + std::to_string(static_cast<int>(wdt * 10)) + "_" +
-                               scheme.substr(0, 3));
+  const fs::path dir = dynamicsScratch("oscillator_" + std::to_string(static_cast<int>(wdt * 10)) +
+                                       "_" + scheme.substr(0, 3));
   writeTwoNodes(dir, kMass, 1.0, 0.01);
   std::string integrator =
       "    <Parameter name=\"Type\" type=\"string\" value=\"" + scheme + "\"/>\n";
@@ -239,9 +239,9 @@ TEST(CentralDifference, StableJustBelowTheCriticalStepAndRefusedJustAbove) {
   writeTwoNodes(dir, kMass, 1.0, 0.01);
   const std::string type =
       "    <Parameter name=\"Type\" type=\"string\" value=\"Central Difference\"/>\n";
-  ASSERT_EQ(
-      runTwoNodeDeck(dir, twoNodeDeck(kOscillatorConditions, type, 0.99 * critical, 2000 * 0.99 * critical)),
-      0);
+  ASSERT_EQ(runTwoNodeDeck(dir, twoNodeDeck(kOscillatorConditions, type, 0.99 * critical,
+                                            2000 * 0.99 * critical)),
+            0);
   double largest = 0.0;
   for (const auto& row : readCsv(dir / "results" / "tracked.csv"))
     largest = std::max(largest, std::abs(row[2]));
@@ -249,7 +249,8 @@ TEST(CentralDifference, StableJustBelowTheCriticalStepAndRefusedJustAbove) {
   EXPECT_LT(largest, 20.0 * kVelocity / w);
   std::string message;
   EXPECT_NE(
-      runTwoNodeDeck(dir, twoNodeDeck(kOscillatorConditions, type, 1.01 * critical, 100 * critical), &message),
+      runTwoNodeDeck(dir, twoNodeDeck(kOscillatorConditions, type, 1.01 * critical, 100 * critical),
+                     &message),
       0);
   EXPECT_NE(message.find("fracsim/Time Integrator/Time Step"), std::string::npos) << message;
   EXPECT_NE(message.find("exceeds the critical step"), std::string::npos) << message;
@@ -457,7 +458,8 @@ TEST(Rayleigh, MassDampingFollowsTheDampedRecurrenceAndIsBooked) {
   integrator << "    <Parameter name=\"Type\" type=\"string\" value=\"Newmark\"/>\n"
              << "    <Parameter name=\"Rayleigh Mass Coefficient\" type=\"double\" value=\"" << a0
              << "\"/>\n";
-  ASSERT_EQ(runTwoNodeDeck(dir, twoNodeDeck(kOscillatorConditions, integrator.str(), dt, steps * dt)), 0);
+  ASSERT_EQ(
+      runTwoNodeDeck(dir, twoNodeDeck(kOscillatorConditions, integrator.str(), dt, steps * dt)), 0);
   const auto rows = readCsv(dir / "results" / "tracked.csv");
   double u = 0.0, v = kVelocity, a = -c * kVelocity / kMass, worst = 0.0;
   for (int n = 1; n <= steps; ++n) {

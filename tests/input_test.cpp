@@ -2,11 +2,11 @@
 // are filled, inconsistent decks fail, and a failed run leaves the output directory as it was.
 
 #include "fracsim/app/simulation.hpp"
-#include "fracsim/model/model.hpp"
 #include "fracsim/base/errors.hpp"
-#include "fracsim/model/input_deck.hpp"
 #include "fracsim/base/parameters.hpp"
 #include "fracsim/loads/time_function.hpp"
+#include "fracsim/model/input_deck.hpp"
+#include "fracsim/model/model.hpp"
 
 #include <Teuchos_Array.hpp>
 #include <Teuchos_XMLParameterListHelpers.hpp>

@@ -1,8 +1,8 @@
 // File geometry (docs/deck-reference.md): round trip, and each malformed file named with its line.
 
+#include "fracsim/base/errors.hpp"
 #include "fracsim/geometry/lattice_file.hpp"
 #include "fracsim/geometry/tessellation.hpp"
-#include "fracsim/base/errors.hpp"
 
 #include <gtest/gtest.h>
 

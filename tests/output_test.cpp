@@ -2,11 +2,11 @@
 // fields.xdmf points at it, CSV headers are the contract's, and the staging folder protects earlier
 // results.
 
+#include "fracsim/base/run_times.hpp"
 #include "fracsim/geometry/tessellation.hpp"
 #include "fracsim/io/field_writer.hpp"
 #include "fracsim/io/histories.hpp"
 #include "fracsim/io/output_directory.hpp"
-#include "fracsim/base/run_times.hpp"
 #include "fracsim/parallel/partition.hpp"
 
 #include "test_support.hpp"

@@ -75,8 +75,8 @@ void timoshenkoStiffness(const LinkSection& link, double k[36]) {
 } // namespace
 
 TEST(ReissnerLink, SharedStrainsAreTheDirectorsDottedWithTheChord) {
-  // docs/model.md, "Beam links", written the other way round: with the chord phi = e + D / l and the
-  // directors t1 = (cos pb) e + (sin pb) n, t2 = -(sin pb) e + (cos pb) n in global components,
+  // docs/model.md, "Beam links", written the other way round: with the chord phi = e + D / l and
+  // the directors t1 = (cos pb) e + (sin pb) n, t2 = -(sin pb) e + (cos pb) n in global components,
   // Sigma = t1.phi - 1 and Gamma = t2.phi; the shared function takes cos(pb) - 1 instead.
   std::mt19937_64 rng(5);
   std::uniform_real_distribution<double> uniform(-1.0, 1.0);

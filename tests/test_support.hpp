@@ -2,8 +2,8 @@
 // Helpers shared by the tests that run decks through the program.
 
 #include "fracsim/app/simulation.hpp"
-#include "fracsim/geometry/geometry_source.hpp"
 #include "fracsim/base/parameters.hpp"
+#include "fracsim/geometry/geometry_source.hpp"
 
 #include <gtest/gtest.h>
 #include <mpi.h>

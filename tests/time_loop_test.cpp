@@ -2,8 +2,8 @@
 // (a step whose Newton solve does not converge is halved), and a stop request ending a run
 // after its step with the state written.
 
-#include "fracsim/base/stop_signals.hpp"
 #include "fracsim/app/simulation.hpp"
+#include "fracsim/base/stop_signals.hpp"
 
 #include "two_node_decks.hpp"
 
@@ -42,7 +42,8 @@ CutRun whirlWithCuts(const std::string& name, double dt, int iterations, int cut
       "    <Parameter name=\"Maximum Step Cuts\" type=\"int\" value=\"" +
       std::to_string(cuts) + "\"/>\n";
   CutRun result;
-  result.status = runTwoNodeDeck(dir, twoNodeDeck(kWhirlConditions, integrator, dt, 40 * dt), &result.message);
+  result.status =
+      runTwoNodeDeck(dir, twoNodeDeck(kWhirlConditions, integrator, dt, 40 * dt), &result.message);
   const fs::path folder = dir / (result.status == 0 ? "results" : "results.failed");
   result.energy = readCsv(folder / "energy.csv");
   return result;
@@ -101,7 +102,8 @@ TEST(Interruption, AStopRequestEndsTheRunAfterTheStepWithItsStateWritten) {
   const std::string type = "    <Parameter name=\"Type\" type=\"string\" value=\"Newmark\"/>\n";
   fracsim::requestStop(SIGINT);
   std::string message;
-  const int status = runTwoNodeDeck(dir, twoNodeDeck(kOscillatorConditions, type, 1e-6, 1e-4), &message);
+  const int status =
+      runTwoNodeDeck(dir, twoNodeDeck(kOscillatorConditions, type, 1e-6, 1e-4), &message);
   fracsim::clearStopRequest();
   EXPECT_NE(status, 0);
   EXPECT_NE(message.find("Newmark: stopped by SIGINT after step 1 of 100 (t = 1e-06 s)"),

@@ -26,8 +26,8 @@ inline void writeTwoNodes(const fs::path& dir, double mass, double inertia, doub
 }
 
 /// A deck on the two-node geometry of `dir` with the given conditions and integrator.
-inline std::string twoNodeDeck(const std::string& conditions, const std::string& integrator, double dt,
-                        double finalTime) {
+inline std::string twoNodeDeck(const std::string& conditions, const std::string& integrator,
+                               double dt, double finalTime) {
   std::ostringstream deck;
   deck.precision(17);
   deck << R"xml(<ParameterList name="fracsim">
@@ -61,7 +61,8 @@ inline std::string twoNodeDeck(const std::string& conditions, const std::string&
 }
 
 /// Runs deck text in `dir`; returns the exit status, and the error message in `message`.
-inline int runTwoNodeDeck(const fs::path& dir, const std::string& deck, std::string* message = nullptr) {
+inline int runTwoNodeDeck(const fs::path& dir, const std::string& deck,
+                          std::string* message = nullptr) {
   return runDeckIn(dir, deck, message);
 }
 

@@ -1,7 +1,7 @@
 // fracsim: the program. Everything but MPI start-up lives in the library (runCommandLine).
 
-#include "fracsim/base/floating_point.hpp"
 #include "fracsim/app/simulation.hpp"
+#include "fracsim/base/floating_point.hpp"
 
 #include <Tpetra_Core.hpp>
 #include <mpi.h>

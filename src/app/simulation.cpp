@@ -1,19 +1,19 @@
 #include "fracsim/app/simulation.hpp"
 
 #include "fracsim/app/failure.hpp"
-#include "fracsim/base/stop_signals.hpp"
 #include "fracsim/base/errors.hpp"
 #include "fracsim/base/mpi.hpp"
+#include "fracsim/base/parameters.hpp"
+#include "fracsim/base/run_times.hpp"
+#include "fracsim/base/stop_signals.hpp"
 #include "fracsim/io/checkpoint.hpp"
 #include "fracsim/io/field_writer.hpp"
 #include "fracsim/io/histories.hpp"
 #include "fracsim/io/output_directory.hpp"
-#include "fracsim/base/parameters.hpp"
-#include "fracsim/model/input_deck.hpp"
-#include "fracsim/model/model.hpp"
 #include "fracsim/io/progress.hpp"
 #include "fracsim/io/run_output.hpp"
-#include "fracsim/base/run_times.hpp"
+#include "fracsim/model/input_deck.hpp"
+#include "fracsim/model/model.hpp"
 #include "fracsim/parallel/link_system.hpp"
 #include "fracsim/parallel/partition.hpp"
 #include "fracsim/time/fracture_state.hpp"
@@ -43,8 +43,7 @@ int runDeck(const std::string& deckPath, MPI_Comm comm, std::ostream& log,
   const double setUpSeconds = times.elapsed();
   if (root)
     log << "fracsim: " << deckPath << ": " << model.lattice.numNodes() << " cells, "
-        << model.lattice.numLinks() << " links ("
-        << model.geometryType << " geometry, built in "
+        << model.lattice.numLinks() << " links (" << model.geometryType << " geometry, built in "
         << setUpSeconds << " s)\n";
 
   // Every dynamic scheme writes checkpoints; a restart must fit the deck's scheme and lattice.
@@ -56,8 +55,10 @@ int runDeck(const std::string& deckPath, MPI_Comm comm, std::ostream& log,
   std::unique_ptr<Checkpoint> restart;
   if (!restartPath.empty()) {
     if (!restartable)
-      throw InputError("--restart: " + model.time.type + " runs do not restart; the deck's Time "
-                       "Integrator/Type is " + model.time.type);
+      throw InputError("--restart: " + model.time.type +
+                       " runs do not restart; the deck's Time "
+                       "Integrator/Type is " +
+                       model.time.type);
     restart = std::make_unique<Checkpoint>(readCheckpoint(restartPath));
     if (restart->numNodes != model.lattice.numNodes() ||
         restart->numLinks != model.lattice.numLinks())
@@ -81,8 +82,8 @@ int runDeck(const std::string& deckPath, MPI_Comm comm, std::ostream& log,
   OutputDirectory directory(model.output.directory, kDeckRoot + "/Output/Directory", comm);
   if (root)
     writeDeckFile(model.deck, directory.file("deck.xml"));
-  RunOutput output(model.lattice, model.output, directory, system.ownedNodes(),
-                   system.ownedLinks(), comm);
+  RunOutput output(model.lattice, model.output, directory, system.ownedNodes(), system.ownedLinks(),
+                   comm);
   output.setRunTimes(&times);
   if (restart) {
     const std::string previous = std::filesystem::path(restartPath).parent_path().string();
@@ -97,8 +98,8 @@ int runDeck(const std::string& deckPath, MPI_Comm comm, std::ostream& log,
   }
   FractureState fracture(model.fracture, model.lattice, system);
   Progress progress(root ? progressStream : nullptr, inPlace);
-  RunContext run{model.time, model.lattice, model.conditions, model.output, system,
-                 output,     fracture,      log,              progress,     restart.get()};
+  RunContext run{model.time, model.lattice, model.conditions, model.output, system, output,
+                 fracture,   log,           progress,         restart.get()};
   times.stop();
   TimeLoop(run, stepper).run();
   output.finish(fracture.broken(), fracture.breakTime());

@@ -1,9 +1,9 @@
 // Geometry/Type = File: nodes and links from CSV files (docs/deck-reference.md, "File geometry").
 
-#include "fracsim/geometry/geometry_source.hpp"
-#include "fracsim/geometry/lattice_file.hpp"
 #include "fracsim/base/parameters.hpp"
 #include "fracsim/base/registry.hpp"
+#include "fracsim/geometry/geometry_source.hpp"
+#include "fracsim/geometry/lattice_file.hpp"
 
 #include <filesystem>
 

@@ -1,10 +1,10 @@
 // Geometry/Type = Regular: square or triangular lattices, for verification.
 
-#include "fracsim/geometry/geometry_source.hpp"
-#include "fracsim/geometry/tessellation.hpp"
 #include "fracsim/base/errors.hpp"
 #include "fracsim/base/parameters.hpp"
 #include "fracsim/base/registry.hpp"
+#include "fracsim/geometry/geometry_source.hpp"
+#include "fracsim/geometry/tessellation.hpp"
 
 #include <utility>
 

@@ -1,10 +1,10 @@
 // Geometry/Type = Voronoi: random nuclei at a minimum distance, clipped Voronoi cells.
 
-#include "fracsim/geometry/geometry_source.hpp"
-#include "fracsim/geometry/tessellation.hpp"
 #include "fracsim/base/errors.hpp"
 #include "fracsim/base/parameters.hpp"
 #include "fracsim/base/registry.hpp"
+#include "fracsim/geometry/geometry_source.hpp"
+#include "fracsim/geometry/tessellation.hpp"
 
 #include <utility>
 

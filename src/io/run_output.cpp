@@ -1,10 +1,10 @@
 #include "fracsim/io/run_output.hpp"
 
+#include "fracsim/base/run_times.hpp"
 #include "fracsim/geometry/lattice.hpp"
-#include "fracsim/io/output_settings.hpp"
 #include "fracsim/io/crack_picture.hpp"
 #include "fracsim/io/output_directory.hpp"
-#include "fracsim/base/run_times.hpp"
+#include "fracsim/io/output_settings.hpp"
 
 #include <algorithm>
 #include <cstdio>
@@ -49,8 +49,7 @@ struct RunOutput::Impl {
       : lattice(l), settings(o), comm(c), rank(r), ownedNodes(nodes), ownedLinks(links),
         ownedPosition(positions(nodes, l.numNodes())),
         degree(static_cast<std::size_t>(l.numNodes()), 0),
-        fields(c, directory.file("fields.h5"), directory.file("fields.xdmf"), l, nodes,
-               links),
+        fields(c, directory.file("fields.h5"), directory.file("fields.xdmf"), l, nodes, links),
         energy(directory.file("energy.csv"), r == 0),
         tracked(directory.file("tracked.csv"), r == 0), linksPath(directory.file("links.csv")),
         outputDirectory(directory) {

@@ -2,8 +2,8 @@
 
 #include "fracsim/base/errors.hpp"
 #include "fracsim/base/parameters.hpp"
-#include "fracsim/loads/region.hpp"
 #include "fracsim/geometry/dof_numbering.hpp"
+#include "fracsim/loads/region.hpp"
 
 #include <algorithm>
 #include <sstream>

@@ -1,9 +1,9 @@
 #include "fracsim/model/input_deck.hpp"
 
-#include "fracsim/geometry/geometry_source.hpp"
 #include "fracsim/base/errors.hpp"
-#include "fracsim/io/output_settings.hpp"
 #include "fracsim/base/parameters.hpp"
+#include "fracsim/geometry/geometry_source.hpp"
+#include "fracsim/io/output_settings.hpp"
 #include "fracsim/loads/conditions.hpp"
 #include "fracsim/physics/parameter_lists.hpp"
 #include "fracsim/time/time_settings.hpp"

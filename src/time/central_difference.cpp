@@ -8,10 +8,10 @@
 // v_n = (v_{n-1/2} + v_{n+1/2}) / 2, and the kinetic energy 1/2 v_{n-1/2}' M v_{n+1/2}.
 
 #include "fracsim/base/errors.hpp"
-#include "fracsim/io/checkpoint.hpp"
 #include "fracsim/base/parameters.hpp"
-#include "fracsim/parallel/link_system.hpp"
 #include "fracsim/base/registry.hpp"
+#include "fracsim/io/checkpoint.hpp"
+#include "fracsim/parallel/link_system.hpp"
 #include "fracsim/time/dynamics.hpp"
 #include "fracsim/time/fracture_state.hpp"
 #include "fracsim/time/stepper.hpp"
@@ -166,7 +166,8 @@ public:
   }
 
   void readSettings(const Teuchos::ParameterList& timeIntegrator) override {
-    timeStepFraction_ = timeIntegrator.sublist("Central Difference").get<double>("Time Step Fraction");
+    timeStepFraction_ =
+        timeIntegrator.sublist("Central Difference").get<double>("Time Step Fraction");
   }
 
   StepperTraits traits() const override {
@@ -403,8 +404,8 @@ private:
   /// One reduction a step carries all the terms (collective).
   Sums overRanks(const Sums& local) const {
     Sums global{};
-    MPI_Allreduce(local.data(), global.data(), static_cast<int>(local.size()), MPI_DOUBLE,
-                  MPI_SUM, run_->system.mpiComm());
+    MPI_Allreduce(local.data(), global.data(), static_cast<int>(local.size()), MPI_DOUBLE, MPI_SUM,
+                  run_->system.mpiComm());
     return global;
   }
 
@@ -417,8 +418,8 @@ private:
   std::unique_ptr<Vector> halfBeforeBreaks_; ///< v_{n+1/2} of a step that breaks links
   std::unique_ptr<RowLoads> loads_;
   std::vector<double> prescribedNext_, prescribedAhead_; ///< p(t_{n+1}), p(t_{n+2})
-  std::vector<double> reaction_;        ///< support reactions at t_n, per constrained row
-  std::vector<double> constrainedHalf_; ///< v_{n+1/2} of the constrained rows
+  std::vector<double> reaction_;         ///< support reactions at t_n, per constrained row
+  std::vector<double> constrainedHalf_;  ///< v_{n+1/2} of the constrained rows
   std::vector<int> constrainedLoadSlot_; ///< the loaded slot of each constrained row, or -1
 };
 

@@ -9,10 +9,10 @@
 // which is what the numerical column books (for Force Averaged: the alpha2 term plus what the
 // force average fails to account for, F_alg . dd - dW).
 
-#include "fracsim/io/checkpoint.hpp"
 #include "fracsim/base/parameters.hpp"
-#include "fracsim/parallel/link_system.hpp"
 #include "fracsim/base/registry.hpp"
+#include "fracsim/io/checkpoint.hpp"
+#include "fracsim/parallel/link_system.hpp"
 #include "fracsim/solvers/nonlinear_solver.hpp"
 #include "fracsim/time/dynamics.hpp"
 #include "fracsim/time/stepper.hpp"
@@ -127,11 +127,11 @@ public:
     dynamics_ = std::make_unique<Dynamics>(run, state);
     const int steps = Dynamics::stepsFor(run.time.finalTime, run.time.timeStep);
     dt_ = run.time.finalTime / steps;
-    solver_ = std::make_unique<NonlinearSolver>(
-        run.system, run.time.solver, Jacobian::MassDominated, dynamics_->constrained());
+    solver_ = std::make_unique<NonlinearSolver>(run.system, run.time.solver,
+                                                Jacobian::MassDominated, dynamics_->constrained());
     const auto& map = run.system.ownedMap();
-    for (auto* vector : {&loadMid_, &prescribed_, &x_, &dv_, &increment_, &damping_, &vMid_,
-                         &algorithmicForce_})
+    for (auto* vector :
+         {&loadMid_, &prescribed_, &x_, &dv_, &increment_, &damping_, &vMid_, &algorithmicForce_})
       *vector = std::make_unique<Vector>(map);
     nominal_ = std::make_unique<EnergyDecayingStep>(*dynamics_, state, run.system, dt_, alpha1_,
                                                     alpha2_, stressAveraged_);

@@ -134,8 +134,7 @@ void NewmarkFamily::start(int first) {
   if (first == 0) {
     state.acceleration.update(1.0, *load_, -1.0, state.internalForce, 0.0);
     state.acceleration.update(-1.0, *damping_, 1.0);
-    state.acceleration.elementWiseMultiply(1.0, dynamics_->inverseMass(), state.acceleration,
-                                           0.0);
+    state.acceleration.elementWiseMultiply(1.0, dynamics_->inverseMass(), state.acceleration, 0.0);
   }
 }
 

@@ -3,12 +3,12 @@
 // of the n = Load Steps increments up to T = Final Time; each step is solved by Newton from the
 // previous equilibrium.
 
-#include "fracsim/geometry/lattice.hpp"
 #include "fracsim/base/errors.hpp"
 #include "fracsim/base/parameters.hpp"
+#include "fracsim/base/registry.hpp"
+#include "fracsim/geometry/lattice.hpp"
 #include "fracsim/loads/conditions.hpp"
 #include "fracsim/parallel/link_system.hpp"
-#include "fracsim/base/registry.hpp"
 #include "fracsim/solvers/nonlinear_solver.hpp"
 #include "fracsim/solvers/static_problem.hpp"
 #include "fracsim/time/fracture_state.hpp"
@@ -125,8 +125,7 @@ public:
     if (root)
       run_->log << "fracsim: load step " << k << "/" << steps_ << " (t = " << t
                 << " s): " << report.iterations << " Newton iterations, ||r|| "
-                << report.residualNorms.front() << " -> " << report.residualNorms.back()
-                << " N\n";
+                << report.residualNorms.front() << " -> " << report.residualNorms.back() << " N\n";
     return true;
   }
 

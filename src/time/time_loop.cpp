@@ -1,13 +1,13 @@
 #include "fracsim/time/time_loop.hpp"
 
+#include "fracsim/base/errors.hpp"
+#include "fracsim/base/run_times.hpp"
 #include "fracsim/base/stop_signals.hpp"
 #include "fracsim/geometry/lattice.hpp"
-#include "fracsim/base/errors.hpp"
 #include "fracsim/io/checkpoint.hpp"
 #include "fracsim/io/output_settings.hpp"
 #include "fracsim/io/progress.hpp"
 #include "fracsim/io/run_output.hpp"
-#include "fracsim/base/run_times.hpp"
 #include "fracsim/parallel/contact_system.hpp"
 #include "fracsim/parallel/link_system.hpp"
 #include "fracsim/time/fracture_state.hpp"
@@ -105,8 +105,7 @@ bool TimeLoop::isFieldStep(int step) const {
 }
 
 bool TimeLoop::isTrackedStep(int step) const {
-  return traits_.writesEveryStep || step % run_.output.trackedInterval == 0 ||
-         step == plan_.steps;
+  return traits_.writesEveryStep || step % run_.output.trackedInterval == 0 || step == plan_.steps;
 }
 
 void TimeLoop::write(int step, double t) const {
@@ -174,7 +173,8 @@ void TimeLoop::stopIfUnstable(int step, double t) {
 void TimeLoop::checkpointOrStop(int step, double t) {
   const int signal = stopSignal(run_.system.mpiComm(), step);
   const int interval = run_.output.checkpointInterval;
-  if (traits_.restartable && (signal || (interval > 0 && step % interval == 0 && step < plan_.steps)))
+  if (traits_.restartable &&
+      (signal || (interval > 0 && step % interval == 0 && step < plan_.steps)))
     writeCheckpoint(step, t);
   if (!signal)
     return;
@@ -221,12 +221,11 @@ void TimeLoop::writeCheckpoint(int step, double t) const {
 }
 
 int TimeLoop::restoreShared(const Checkpoint& checkpoint) {
-  if (checkpoint.steps != plan_.steps ||
-      std::abs(checkpoint.dt - plan_.dt) > 1e-12 * plan_.dt) {
+  if (checkpoint.steps != plan_.steps || std::abs(checkpoint.dt - plan_.dt) > 1e-12 * plan_.dt) {
     std::ostringstream message;
-    message << "--restart: the checkpoint belongs to a run of " << checkpoint.steps
-            << " steps of " << checkpoint.dt << " s; this deck gives " << plan_.steps
-            << " steps of " << plan_.dt << " s";
+    message << "--restart: the checkpoint belongs to a run of " << checkpoint.steps << " steps of "
+            << checkpoint.dt << " s; this deck gives " << plan_.steps << " steps of " << plan_.dt
+            << " s";
     throw InputError(message.str());
   }
   LinkSystem& system = run_.system;
@@ -241,8 +240,8 @@ int TimeLoop::restoreShared(const Checkpoint& checkpoint) {
   initialEnergy_ = checkpoint.initialEnergy;
   startUpError_ = checkpoint.startUpError;
   if (system.comm()->getRank() == 0)
-    run_.log << "fracsim: restarting after step " << checkpoint.step << " (t = "
-             << checkpoint.time << " s)\n";
+    run_.log << "fracsim: restarting after step " << checkpoint.step << " (t = " << checkpoint.time
+             << " s)\n";
   return checkpoint.step;
 }
 

@@ -18,8 +18,8 @@ Teuchos::ParameterList timeIntegratorValidParameters() {
   const auto& registry = Registry<Stepper>::instance();
   std::string schemes;
   for (const auto& name : registry.names())
-    schemes += (schemes.empty() ? "" : ", ") + name + " (" +
-               registry.create(name)->traits().summary + ")";
+    schemes +=
+        (schemes.empty() ? "" : ", ") + name + " (" + registry.create(name)->traits().summary + ")";
   declareChoice(list, "Type", "Central Difference", stepperTypes(),
                 "The time-stepping scheme, configured by the sublist of the same name: " + schemes);
   declareDouble(list, "Time Step", 1.0e-7, "Time step dt [s]", positive());

@@ -2,8 +2,8 @@
 // the first line "%%". Reading must either succeed or throw InputError naming the file and
 // line; any other exception, a crash or a sanitizer report is a bug.
 
-#include "fracsim/geometry/lattice_file.hpp"
 #include "fracsim/base/errors.hpp"
+#include "fracsim/geometry/lattice_file.hpp"
 
 #include <unistd.h>
 

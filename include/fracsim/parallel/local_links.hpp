@@ -4,8 +4,8 @@
 // nodes, so links across the cut are computed on both sides; the rank of a link's first node
 // books its energy.
 
-#include "fracsim/parallel/kokkos_device.hpp"
 #include "fracsim/geometry/link_section.hpp"
+#include "fracsim/parallel/kokkos_device.hpp"
 #include "fracsim/physics/reissner_link.hpp"
 
 #include <Kokkos_Core.hpp>

@@ -1,7 +1,7 @@
 #pragma once
-// The algorithmic internal force of the energy-decaying scheme (docs/model.md, "Energy Decaying") for one link
-// over one step d_old -> d_new, templated on the scalar of d_new so that a Sacado forward-mode
-// derivative gives its exact Jacobian.
+// The algorithmic internal force of the energy-decaying scheme (docs/model.md, "Energy Decaying")
+// for one link over one step d_old -> d_new, templated on the scalar of d_new so that a Sacado
+// forward-mode derivative gives its exact Jacobian.
 //
 // Stress averaged (the default): F_alg = l B_alg' S_alg, S_alg = (1/2 + alpha1) S_new +
 // (1/2 - alpha1) S_old, with B_alg built so that B_alg (d_new - d_old) = eps_new - eps_old holds

@@ -1,7 +1,8 @@
 #pragma once
-// The geometrically exact planar (Reissner) beam link of docs/model.md, "Beam links": strains, resultants,
-// stored energy, internal force and consistent tangent of one link, as pure functions on plain
-// values so that they run inside Kokkos kernels and are unit-tested on the host in isolation.
+// The geometrically exact planar (Reissner) beam link of docs/model.md, "Beam links": strains,
+// resultants, stored energy, internal force and consistent tangent of one link, as pure functions
+// on plain values so that they run inside Kokkos kernels and are unit-tested on the host in
+// isolation.
 //
 // Dofs of a link: d = (u1, v1, psi1, u2, v2, psi2). With the reference axis e and normal n,
 // a = e.D / l, b = n.D / l (D = (u2 - u1, v2 - v1)) and the mean rotation pb = (psi1 + psi2)/2:
@@ -28,8 +29,8 @@ struct LinkSection {
   double bendingStiffness = 0.0; ///< EI [N m^2]
 };
 
-/// The strain measures of docs/model.md, "Beam links", constant along the link, for double or a Sacado
-/// scalar (whose derivatives give the energy-decaying scheme its Jacobian).
+/// The strain measures of docs/model.md, "Beam links", constant along the link, for double or a
+/// Sacado scalar (whose derivatives give the energy-decaying scheme its Jacobian).
 template <class T> struct BasicLinkStrains {
   T axial = T(0.0);     ///< Sigma [-]
   T shear = T(0.0);     ///< Gamma [-]

@@ -27,9 +27,9 @@ struct RunContext {
   const OutputSettings& output;
   LinkSystem& system;
   RunOutput& outputs;
-  FractureState& fracture; ///< broken links; schemes break links through it
-  std::ostream& log;       ///< what the run does, line by line (rank 0 writes)
-  Progress& progress;      ///< steps taken, on standard error
+  FractureState& fracture;             ///< broken links; schemes break links through it
+  std::ostream& log;                   ///< what the run does, line by line (rank 0 writes)
+  Progress& progress;                  ///< steps taken, on standard error
   const Checkpoint* restart = nullptr; ///< the state to continue from (--restart), or null
 };
 
@@ -39,8 +39,8 @@ struct MotionState {
   /// Zero displacement, velocity and acceleration on the owned dofs of `system`.
   explicit MotionState(LinkSystem& system);
 
-  Vector displacement;  ///< d: u, v, psi per owned node [m, m, rad]
-  Vector velocity;      ///< v; not written when atRest
+  Vector displacement; ///< d: u, v, psi per owned node [m, m, rad]
+  Vector velocity;     ///< v; not written when atRest
   /// a; central differences, which need no acceleration after their first half step, keep
   /// v_{n+1/2} here instead (one vector fewer).
   Vector acceleration;
