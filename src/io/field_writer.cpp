@@ -1,6 +1,7 @@
 #include "fracsim/io/field_writer.hpp"
 
 #include "fracsim/base/errors.hpp"
+#include "fracsim/base/mpi.hpp"
 #include "fracsim/physics/rigid_motion.hpp"
 
 #include <hdf5.h>
@@ -48,11 +49,7 @@ struct Block {
 Block blockOf(MPI_Comm comm, long long local) {
   Block block;
   block.rows = local;
-  MPI_Exscan(&local, &block.offset, 1, MPI_LONG_LONG, MPI_SUM, comm);
-  int rank = 0;
-  MPI_Comm_rank(comm, &rank);
-  if (rank == 0)
-    block.offset = 0;
+  block.offset = sumOverLowerRanks(local, comm);
   MPI_Allreduce(&local, &block.total, 1, MPI_LONG_LONG, MPI_SUM, comm);
   MPI_Allreduce(&local, &block.largest, 1, MPI_LONG_LONG, MPI_MAX, comm);
   return block;

@@ -2,12 +2,13 @@
 
 #include <algorithm>
 #include <stdexcept>
+#include <utility>
 
 namespace fracsim {
 
 JacobianGraph::JacobianGraph(const DofLayout& layout,
                              Kokkos::View<const LinkEnds*, DeviceType> ends)
-    : layout_(layout), ends_(ends) {}
+    : layout_(layout), ends_(std::move(ends)) {}
 
 void JacobianGraph::addCouplings(const std::vector<std::array<int, 2>>& pairs) {
   couplings_.insert(couplings_.end(), pairs.begin(), pairs.end());
@@ -39,6 +40,7 @@ void JacobianGraph::build() const {
   const auto endsHost = Kokkos::create_mirror_view_and_copy(Kokkos::HostSpace(), ends_);
   const int numLocalLinks = static_cast<int>(endsHost.extent(0));
   std::vector<std::array<int, 2>> pairs;
+  pairs.reserve(static_cast<std::size_t>(numLocalLinks) + couplings_.size());
   for (int k = 0; k < numLocalLinks; ++k)
     pairs.push_back({endsHost(k).first, endsHost(k).second});
   for (const auto& coupling : couplings_)

@@ -315,7 +315,7 @@ double initialStiffnessGershgorinBound(const Lattice& lattice, const DofLayout& 
   }
   const auto ends = links.ends;
   const auto sections = links.sections;
-  const auto constrained = constraints.localFlags();
+  const auto& constrained = constraints.localFlags();
   double bound = 0.0;
   Kokkos::parallel_reduce(
       "initial stiffness Gershgorin bound", Kokkos::RangePolicy<ExecutionSpace>(0, numOwned),

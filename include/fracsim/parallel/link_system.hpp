@@ -200,7 +200,8 @@ private:
   /// Adds the contact forces at d to `force`, and their stiffness to `tangent` when not null.
   void addContact(const Vector& d, Vector& force, CrsMatrix* tangent) const;
   /// Fills halfAngles_ from gathered (owned and ghost) displacements and returns it.
-  Kokkos::View<const HalfAngle*, DeviceType> nodeHalfAngles(const DofLayout::Gathered& x) const;
+  Kokkos::View<const HalfAngle*, DeviceType>
+  nodeHalfAngles(const DofLayout::Gathered& displacement) const;
   /// The explicit force pass of internalForce() and internalForceCheckingFracture() over the
   /// links (no contact); returns this rank's share of the stored energy and, when `failing` is
   /// not null, checks fracture: fills failureList_ and sets *failing to this rank's count.
