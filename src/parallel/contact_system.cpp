@@ -277,13 +277,11 @@ void ContactSystem::evaluatePair(const Candidate& candidate, double& potential, 
     potential += pairForce.potential;
     dissipated += pairForce.dissipated;
     touching += 1.0;
-    touches_.push_back({a, b, pairForce.area});
   }
 }
 
 int ContactSystem::addForce(const Vector& d, Vector& force) {
   pairs_.clear();
-  touches_.clear();
   potential_ = lastDissipation_ = 0.0;
   touchingPairs_ = 0;
   if (!active_)

@@ -85,14 +85,6 @@ public:
   /// Potential of the last commit() plus all the slip dissipation committed so far: the
   /// `contact` column of energy.csv [J].
   double energy() const { return committedPotential_ + dissipated_; }
-  /// A touching pair of cells and how much they overlap.
-  struct Touch {
-    int a = 0, b = 0;  ///< global node ids, a < b
-    double area = 0.0; ///< overlap area [m^2]
-  };
-  /// Touching pairs of the last addForce() on this rank, each pair once on the rank that owns
-  /// its first cell.
-  const std::vector<Touch>& touches() const { return touches_; }
   /// Number of surface cells (those that can touch).
   int numSurfaceCells() const { return static_cast<int>(surface_.size()); }
 
@@ -178,7 +170,6 @@ private:
 
   std::unordered_map<std::uint64_t, double> committedSlip_;
   std::vector<Pair> pairs_;
-  std::vector<Touch> touches_;
   double potential_ = 0.0, committedPotential_ = 0.0, dissipated_ = 0.0;
   double lastDissipation_ = 0.0;         ///< slip dissipation of the last addForce(), all ranks [J]
   int touchingPairs_ = 0;                ///< touching pairs of the last addForce(), all ranks
