@@ -55,10 +55,8 @@ int runDeck(const std::string& deckPath, MPI_Comm comm, std::ostream& log,
   std::unique_ptr<Checkpoint> restart;
   if (!restartPath.empty()) {
     if (!restartable)
-      throw InputError("--restart: " + model.time.type +
-                       " runs do not restart; the deck's Time "
-                       "Integrator/Type is " +
-                       model.time.type);
+      throw InputError("--restart: " + model.time.type + " runs do not restart; the deck's " +
+                       "Time Integrator/Type is " + model.time.type);
     restart = std::make_unique<Checkpoint>(readCheckpoint(restartPath));
     if (restart->numNodes != model.lattice.numNodes() ||
         restart->numLinks != model.lattice.numLinks())
