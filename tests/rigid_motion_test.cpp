@@ -40,3 +40,28 @@ TEST(RigidMotion, DisplacementOfATinyRotationKeepsItsRelativeAccuracyFarFromTheO
   EXPECT_NEAR(shift.y, psi, 1e-15 * psi);
   EXPECT_NEAR(shift.x, -0.5 * psi * psi, 1e-24); // second order: below the rounding of cos
 }
+
+TEST(RigidMotion, FacetSeparationOfARigidMotionIsZero) {
+  // Both cells moved and turned as one rigid body about nucleus 1: the faces stay together.
+  const Point2 x1{0.0, 0.0}, x2{2.0, 1.0};
+  const double psi = 0.3, c = std::cos(psi), s = std::sin(psi);
+  const Point2 arm{x2.x - x1.x, x2.y - x1.y};
+  const double u2 = 0.5 + (c - 1.0) * arm.x - s * arm.y, v2 = -0.2 + s * arm.x + (c - 1.0) * arm.y;
+  const FacetSeparation gap = facetSeparation(x1, x2, 0.5, -0.2, psi, u2, v2, psi);
+  EXPECT_NEAR(gap.opening, 0.0, 1e-15);
+  EXPECT_NEAR(gap.sliding, 0.0, 1e-15);
+}
+
+TEST(RigidMotion, FacetSeparationSplitsAGapIntoOpeningAndSliding) {
+  // Link along x from (0,0) to (1,0); cell 2 moved by (3e-4, 1e-4) unturned: the faces part by
+  // 3e-4 along the axis and slide by 1e-4 across it.
+  const FacetSeparation gap =
+      facetSeparation({0.0, 0.0}, {1.0, 0.0}, 0.0, 0.0, 0.0, 3e-4, 1e-4, 0.0);
+  EXPECT_NEAR(gap.opening, 3e-4, 1e-18);
+  EXPECT_NEAR(gap.sliding, 1e-4, 1e-18);
+  // A link along y, cell 1 moved by -2e-4 along y: an opening of 2e-4.
+  const FacetSeparation up =
+      facetSeparation({0.0, 0.0}, {0.0, 1.0}, 0.0, -2e-4, 0.0, 0.0, 0.0, 0.0);
+  EXPECT_NEAR(up.opening, 2e-4, 1e-18);
+  EXPECT_NEAR(up.sliding, 0.0, 1e-18);
+}
