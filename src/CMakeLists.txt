@@ -11,6 +11,8 @@ add_library(fracsim_core SHARED
   geometry/geometry_source.cpp
   geometry/lattice.cpp
   geometry/lattice_file.cpp
+  geometry/material_clipping.cpp
+  geometry/material_region.cpp
   geometry/point_sets.cpp
   geometry/regular_source.cpp
   geometry/voronoi_source.cpp
@@ -63,7 +65,8 @@ target_link_libraries(fracsim_core
 # -frounding-math, on every unit, had kept GCC from folding constants (a division per Taylor
 # coefficient of the half angles, a quarter of an explicit step). fracsim_core takes its objects
 # and CGAL's libraries only.
-add_library(fracsim_tessellation OBJECT geometry/voronoi_tessellation.cpp)
+add_library(fracsim_tessellation OBJECT geometry/material_polygon.cpp
+                                        geometry/voronoi_tessellation.cpp)
 set_target_properties(fracsim_tessellation PROPERTIES POSITION_INDEPENDENT_CODE ON)
 target_include_directories(fracsim_tessellation PRIVATE ${PROJECT_SOURCE_DIR}/include)
 target_link_libraries(fracsim_tessellation PRIVATE CGAL::CGAL fracsim_warnings)

@@ -103,6 +103,36 @@ TEST(PolygonContact, AreaGradientMatchesCentralDifferences) {
   EXPECT_LT(worst, 1e-7);
 }
 
+TEST(PolygonContact, NonConvexCellOverlapsExactlyAndWithItsGradient) {
+  // An L of three unit squares (a cell clipped at a notch's corner) against a unit square in
+  // its inner corner, pushed 0.25 into both of its arms: the overlap is 0.25 + 0.25 - 0.0625.
+  const std::vector<Point2> ell{{-1.0, -1.0}, {1.0, -1.0}, {1.0, 0.0},
+                                {0.0, 0.0},   {0.0, 1.0},  {-1.0, 1.0}};
+  const std::vector<Point2> square{{-0.5, -0.5}, {0.5, -0.5}, {0.5, 0.5}, {-0.5, 0.5}};
+  const double q[6] = {0.0, 0.0, 0.0, 0.25, 0.25, 0.0};
+  for (bool ellFirst : {true, false}) {
+    CellPose pa, pb;
+    double r[6] = {q[0], q[1], q[2], q[3], q[4], q[5]};
+    if (!ellFirst)
+      std::swap_ranges(r, r + 3, r + 3);
+    place(ellFirst ? ell : square, ellFirst ? square : ell, r, pa, pb);
+    const Overlap o = cellOverlap(pa, pb);
+    EXPECT_NEAR(o.area, 0.25 + 0.25 - 0.0625, 1e-15) << "L first: " << ellFirst;
+    for (int k = 0; k < 6; ++k) {
+      const double h = 1e-6, saved = r[k];
+      r[k] = saved + h;
+      place(ellFirst ? ell : square, ellFirst ? square : ell, r, pa, pb);
+      const double plus = cellOverlap(pa, pb).area;
+      r[k] = saved - h;
+      place(ellFirst ? ell : square, ellFirst ? square : ell, r, pa, pb);
+      const double minus = cellOverlap(pa, pb).area;
+      r[k] = saved;
+      EXPECT_NEAR((plus - minus) / (2 * h), o.gradient[k], 1e-7)
+          << "L first: " << ellFirst << ", dof " << k;
+    }
+  }
+}
+
 TEST(PolygonContact, FrictionlessForceIsTheGradientOfThePotential) {
   const auto a = regularPolygon(7, 1.0, 0.0), b = regularPolygon(4, 0.9, 0.3);
   const ContactLaw law{2.0, 0.0, 0.0};

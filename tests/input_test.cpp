@@ -171,11 +171,13 @@ TEST(Deck, InconsistentDecksNameThePath) {
                   "fracsim/Loads/pull/Time Function/Times: must increase strictly");
   EXPECT_CONTAINS(errorAfter([](ParameterList& d) { d.sublist("Loads").set("pull", 3.0); }),
                   "fracsim/Loads/pull: only sublists are allowed here");
-  EXPECT_CONTAINS(errorAfter([](ParameterList& d) {
-                    d.sublist("Geometry").set("Type", std::string("Regular"));
-                    d.sublist("Geometry").sublist("Regular").set("Spacing", 0.003);
-                  }),
-                  "fracsim/Geometry/Regular/Spacing: the spacing must divide the domain");
+  EXPECT_CONTAINS(
+      errorAfter([](ParameterList& d) {
+        d.sublist("Geometry").set("Type", std::string("Regular"));
+        d.sublist("Geometry").sublist("Regular").set("Domain", doubles({0.0, 0.0, 0.1, 0.1}));
+        d.sublist("Geometry").sublist("Regular").set("Spacing", 0.003);
+      }),
+      "fracsim/Geometry/Regular/Spacing: the spacing must divide the domain");
   EXPECT_CONTAINS(errorAfter([](ParameterList& d) {
                     d.sublist("Geometry").set("Type", std::string("File"));
                     d.sublist("Geometry").sublist("File").set("Nodes", std::string("missing.csv"));

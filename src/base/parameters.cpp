@@ -214,6 +214,8 @@ namespace {
 template <class T>
 std::string checkArray(const Teuchos::Array<T>& values, const NumberRange& range, int size,
                        ArrayShape shape) {
+  if (shape == ArrayShape::OptionalBox && values.empty())
+    return "";
   if (size > 0 && static_cast<int>(values.size()) != size)
     return "must have " + std::to_string(size) + " entries, got " + std::to_string(values.size()) +
            " " + formatArray(values);
@@ -221,7 +223,8 @@ std::string checkArray(const Teuchos::Array<T>& values, const NumberRange& range
     if (!range.contains(static_cast<double>(values[k])))
       return "entry " + std::to_string(k) + " must be " + range.describe() + ", got " +
              formatArray(values);
-  if (shape == ArrayShape::Box && (values[2] <= values[0] || values[3] <= values[1]))
+  if ((shape == ArrayShape::Box || shape == ArrayShape::OptionalBox) &&
+      (values[2] <= values[0] || values[3] <= values[1]))
     return "a box {xmin, ymin, xmax, ymax} needs xmax > xmin and ymax > ymin, got " +
            formatArray(values);
   if (shape == ArrayShape::Increasing)
@@ -234,8 +237,10 @@ std::string checkArray(const Teuchos::Array<T>& values, const NumberRange& range
 std::string describeArray(const NumberRange& range, int size, ArrayShape shape) {
   std::string text = size > 0 ? std::to_string(size) + " entries, each " : "entries each ";
   text += range.describe();
-  if (shape == ArrayShape::Box)
+  if (shape == ArrayShape::Box || shape == ArrayShape::OptionalBox)
     text += ", {xmin, ymin, xmax, ymax} with xmax > xmin, ymax > ymin";
+  if (shape == ArrayShape::OptionalBox)
+    text += ", or empty";
   if (shape == ArrayShape::Increasing)
     text += ", strictly increasing";
   return text;

@@ -6,6 +6,65 @@
 
 namespace fracsim {
 
+void declareSpecimenParameters(Teuchos::ParameterList& list, const std::string& cells) {
+  declareDoubleArray(list, "Domain", {},
+                     "Rectangle {xmin, ymin, xmax, ymax} " + cells +
+                         "; give it or Boundary, not both [m]",
+                     anyNumber(), 4, ArrayShape::OptionalBox);
+  declareDoubleArray(list, "Boundary", {},
+                     "A specimen of any shape: a simple polygon {x0, y0, x1, y1, ...}, "
+                     "counter-clockwise, that " +
+                         cells + " instead of a Domain [m]",
+                     anyNumber());
+  Teuchos::ParameterList& holes = list.sublist(
+      "Holes", false,
+      "Polygons cut out of the Domain or the Boundary, one sublist per hole (any name): no "
+      "nucleus lies in a hole, cells are clipped to the material and linked only through it");
+  Teuchos::ParameterList& hole =
+      holes.sublist("<hole name>", false, "One sublist per hole, any name");
+  declareDoubleArray(hole, "Polygon", {},
+                     kRequired + "A simple polygon {x0, y0, x1, y1, ...}, either orientation; "
+                                 "one that reaches the boundary cuts a notch [m]",
+                     anyNumber());
+}
+
+SpecimenShape readSpecimenShape(const Teuchos::ParameterList& parameters, const std::string& path) {
+  const auto domain = doubleArray(parameters, "Domain");
+  const auto boundary = doubleArray(parameters, "Boundary");
+  if (!domain.empty() && !boundary.empty())
+    throw InputError(path + "/Boundary: give a Domain or a Boundary, not both");
+  if (domain.empty() && boundary.empty())
+    throw InputError(path + "/Domain: give a Domain {xmin, ymin, xmax, ymax} or a Boundary "
+                            "polygon");
+  std::vector<NamedPolygon> holes;
+  if (parameters.isSublist("Holes")) {
+    const auto& list = parameters.sublist("Holes");
+    for (auto it = list.begin(); it != list.end(); ++it)
+      if (list.entry(it).isList()) {
+        const std::string where = path + "/Holes/" + list.name(it) + "/Polygon";
+        holes.push_back(
+            polygonParameter(doubleArray(list.sublist(list.name(it)), "Polygon"), where));
+      }
+  }
+  SpecimenShape shape;
+  NamedPolygon outer;
+  if (!domain.empty()) {
+    shape.bounds = {domain[0], domain[1], domain[2], domain[3]};
+    if (holes.empty())
+      return shape;
+    outer = {{{domain[0], domain[1]},
+              {domain[2], domain[1]},
+              {domain[2], domain[3]},
+              {domain[0], domain[3]}},
+             path + "/Domain"};
+  } else {
+    outer = polygonParameter(boundary, path + "/Boundary");
+  }
+  shape.material = materialRegion(outer, holes);
+  shape.bounds = shape.material->bounds();
+  return shape;
+}
+
 Teuchos::ParameterList geometryValidParameters() {
   Teuchos::ParameterList list("Geometry");
   const auto& registry = Registry<GeometrySource>::instance();

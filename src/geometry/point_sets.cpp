@@ -80,11 +80,16 @@ void sortAlongHilbertCurve(std::vector<Point2>& points, const Box& domain) {
 
 } // namespace
 
-std::vector<Point2> randomNuclei(const Box& domain, double cellSize, double minDistance,
-                                 std::uint64_t seed) {
+namespace {
+
+/// Random sequential addition in `domain` of round(area / cellSize^2) nuclei for which
+/// `accept` holds (the material of a specimen; anywhere in a box).
+template <class Accept>
+std::vector<Point2> sequentialAddition(const Box& domain, double area, double cellSize,
+                                       double minDistance, std::uint64_t seed, Accept&& accept) {
   if (!(minDistance > 0.0) || !(cellSize > 0.0))
     throw std::invalid_argument("the cell size and the minimum distance must be positive");
-  const long target = std::max(1L, std::lround(domain.area() / (cellSize * cellSize)));
+  const long target = std::max(1L, std::lround(area / (cellSize * cellSize)));
   // A background grid of pitch minDistance/sqrt(2) holds at most one nucleus per bin, so the
   // distance check looks at the 5 x 5 bins around a candidate: linear cost overall.
   const double pitch = minDistance / std::sqrt(2.0);
@@ -114,7 +119,7 @@ std::vector<Point2> randomNuclei(const Box& domain, double cellSize, double minD
         const double dx = nuclei[other].x - p.x, dy = nuclei[other].y - p.y;
         free = dx * dx + dy * dy >= d2;
       }
-    if (!free)
+    if (!free || !accept(p))
       continue;
     bin[static_cast<std::size_t>(by * nx + bx)] = static_cast<int>(nuclei.size());
     nuclei.push_back(p);
@@ -127,6 +132,21 @@ std::vector<Point2> randomNuclei(const Box& domain, double cellSize, double minD
   return nuclei;
 }
 
+} // namespace
+
+std::vector<Point2> randomNuclei(const Box& domain, double cellSize, double minDistance,
+                                 std::uint64_t seed) {
+  return sequentialAddition(domain, domain.area(), cellSize, minDistance, seed,
+                            [](const Point2&) { return true; });
+}
+
+std::vector<Point2> randomNuclei(const MaterialRegion& material, double cellSize,
+                                 double minDistance, std::uint64_t seed) {
+  const double margin = 1e-6 * minDistance;
+  return sequentialAddition(material.bounds(), material.area(), cellSize, minDistance, seed,
+                            [&](const Point2& p) { return material.containsInterior(p, margin); });
+}
+
 std::vector<Point2> lloydRelaxation(std::vector<Point2> nuclei, const Box& domain, int iterations) {
   for (int it = 0; it < iterations; ++it) {
     const Lattice cells = clippedVoronoi(nuclei, domain);
@@ -135,6 +155,31 @@ std::vector<Point2> lloydRelaxation(std::vector<Point2> nuclei, const Box& domai
           polygonCentroid(&cells.polygonVertex[cells.polygonOffset[c]], cells.numCellVertices(c));
   }
   return nuclei;
+}
+
+std::vector<Point2> lloydRelaxation(std::vector<Point2> nuclei, const MaterialRegion& material,
+                                    int iterations) {
+  for (int it = 0; it < iterations; ++it) {
+    const Lattice cells = clippedVoronoi(nuclei, material);
+    for (int c = 0; c < cells.numNodes(); ++c) {
+      const Point2 centroid =
+          polygonCentroid(&cells.polygonVertex[cells.polygonOffset[c]], cells.numCellVertices(c));
+      if (material.containsInterior(centroid, 0.0))
+        nuclei[c] = centroid;
+    }
+  }
+  return nuclei;
+}
+
+std::vector<Point2> nodesInMaterial(const std::vector<Point2>& nodes,
+                                    const MaterialRegion& material) {
+  const Box bounds = material.bounds();
+  const double margin = 1e-9 * std::max(bounds.xmax - bounds.xmin, bounds.ymax - bounds.ymin);
+  std::vector<Point2> kept;
+  for (const Point2& p : nodes)
+    if (material.containsInterior(p, margin))
+      kept.push_back(p);
+  return kept;
 }
 
 std::vector<Point2> squareLatticeNodes(const Box& domain, double spacing) {

@@ -20,9 +20,8 @@ public:
     declareChoice(list, "Pattern", "Square", {"Square", "Triangular"},
                   "Square: nodes at the centres of s x s squares tiling the domain; Triangular: "
                   "rows s sqrt(3)/2 apart, alternate rows shifted by s/2");
-    declareDoubleArray(list, "Domain", {0.0, 0.0, 0.1, 0.1},
-                       "Rectangle {xmin, ymin, xmax, ymax} the cells tile [m]", anyNumber(), 4,
-                       ArrayShape::Box);
+    declareSpecimenParameters(list, "the cells tile (a Boundary: its bounds hold the "
+                                    "pattern, and the nodes inside it are kept)");
     declareDouble(list, "Spacing", 0.002,
                   "Distance s between neighbouring nodes; must divide the domain's width (and "
                   "height for Square) [m]",
@@ -32,8 +31,8 @@ public:
 
   Lattice build(const Teuchos::ParameterList& parameters, const std::string& path,
                 const std::string& /*deckDirectory*/) const override {
-    const auto domain = doubleArray(parameters, "Domain");
-    const Box box{domain[0], domain[1], domain[2], domain[3]};
+    const SpecimenShape shape = readSpecimenShape(parameters, path);
+    const Box& box = shape.bounds;
     const double spacing = parameters.get<double>("Spacing");
     if (box.area() / (spacing * spacing) > 2.0e8)
       throw InputError(path + "/Spacing: too many cells for fracsim to build (2e8 at most)");
@@ -47,7 +46,12 @@ public:
                        std::to_string(box.ymax - box.ymin) + ", spacing " +
                        std::to_string(spacing) + ")");
     }
-    return clippedVoronoi(std::move(nodes), box);
+    if (!shape.material)
+      return clippedVoronoi(std::move(nodes), box);
+    nodes = nodesInMaterial(nodes, *shape.material);
+    if (nodes.empty())
+      throw InputError(path + "/Spacing: no node of the pattern lies in the material");
+    return clippedVoronoi(std::move(nodes), *shape.material);
   }
 };
 

@@ -1,4 +1,5 @@
-// Geometry/Type = Voronoi: random nuclei at a minimum distance, clipped Voronoi cells.
+// Geometry/Type = Voronoi: random nuclei at a minimum distance, Voronoi cells clipped to the
+// rectangle or the specimen.
 
 #include "fracsim/base/errors.hpp"
 #include "fracsim/base/parameters.hpp"
@@ -12,14 +13,12 @@ namespace fracsim {
 
 namespace {
 
-/// Random Voronoi lattice of a rectangle (docs/model.md, "Lattice").
+/// Random Voronoi lattice of a rectangle or a specimen of any shape (docs/model.md, "Lattice").
 class VoronoiSource : public GeometrySource {
 public:
   Teuchos::ParameterList validParameters() const override {
     Teuchos::ParameterList list("Voronoi");
-    declareDoubleArray(list, "Domain", {0.0, 0.0, 0.1, 0.1},
-                       "Rectangle {xmin, ymin, xmax, ymax} the cells tile [m]", anyNumber(), 4,
-                       ArrayShape::Box);
+    declareSpecimenParameters(list, "the cells tile");
     declareDouble(list, "Cell Size", 0.002,
                   "Mean nucleus spacing s: the domain holds round(area / s^2) cells [m]",
                   positive());
@@ -36,23 +35,30 @@ public:
 
   Lattice build(const Teuchos::ParameterList& parameters, const std::string& path,
                 const std::string& /*deckDirectory*/) const override {
-    const auto domain = doubleArray(parameters, "Domain");
-    const Box box{domain[0], domain[1], domain[2], domain[3]};
+    const SpecimenShape shape = readSpecimenShape(parameters, path);
+    const Box& box = shape.bounds;
     const double cellSize = parameters.get<double>("Cell Size");
     const double minDistance = parameters.get<double>("Minimum Distance Factor") * cellSize;
-    const double cells = box.area() / (cellSize * cellSize);
+    const double area = shape.material ? shape.material->area() : box.area();
+    const double cells = area / (cellSize * cellSize);
     if (cells > 2.0e8)
       throw InputError(path + "/Cell Size: " + std::to_string(cells) +
                        " cells is more than fracsim can build (2e8)");
     std::vector<Point2> nuclei;
     try {
-      nuclei = randomNuclei(box, cellSize, minDistance,
-                            static_cast<std::uint64_t>(parameters.get<int>("Seed")));
+      const auto seed = static_cast<std::uint64_t>(parameters.get<int>("Seed"));
+      nuclei = shape.material ? randomNuclei(*shape.material, cellSize, minDistance, seed)
+                              : randomNuclei(box, cellSize, minDistance, seed);
     } catch (const std::exception& e) {
       throw InputError(path + "/Minimum Distance Factor: " + e.what());
     }
-    nuclei = lloydRelaxation(std::move(nuclei), box, parameters.get<int>("Lloyd Iterations"));
-    return clippedVoronoi(std::move(nuclei), box);
+    const int lloyd = parameters.get<int>("Lloyd Iterations");
+    if (!shape.material) {
+      nuclei = lloydRelaxation(std::move(nuclei), box, lloyd);
+      return clippedVoronoi(std::move(nuclei), box);
+    }
+    nuclei = lloydRelaxation(std::move(nuclei), *shape.material, lloyd);
+    return clippedVoronoi(std::move(nuclei), *shape.material);
   }
 };
 

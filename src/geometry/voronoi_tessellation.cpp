@@ -4,6 +4,7 @@
 #include "fracsim/geometry/tessellation.hpp"
 
 #include "fracsim/base/compressed_rows.hpp"
+#include "fracsim/geometry/material_region.hpp"
 
 #include <CGAL/Delaunay_triangulation_2.h>
 #include <CGAL/Exact_predicates_inexact_constructions_kernel.h>
@@ -24,16 +25,6 @@ using VertexBase = CGAL::Triangulation_vertex_base_with_info_2<int, Kernel>;
 using DataStructure =
     CGAL::Triangulation_data_structure_2<VertexBase, CGAL::Triangulation_face_base_2<Kernel>>;
 using Delaunay = CGAL::Delaunay_triangulation_2<Kernel, DataStructure>;
-
-/// Label of a polygon edge that lies on the domain boundary rather than on a bisector.
-constexpr int kDomainEdge = -1;
-
-/// A convex polygon whose edge k runs from vertex k to vertex k+1 and was cut by constraint
-/// label[k] (a neighbour's node id, or kDomainEdge).
-struct LabelledPolygon {
-  std::vector<Point2> vertex;
-  std::vector<int> label;
-};
 
 /// Keeps the part of `poly` where (p - mid).normal <= tolerance, labelling the new edge `cutter`.
 LabelledPolygon clip(const LabelledPolygon& poly, const Point2& mid, const Point2& normal,
@@ -112,6 +103,28 @@ CompressedRows delaunayNeighbours(const std::vector<Point2>& nuclei) {
   return neighbours;
 }
 
+/// Cell i of the Voronoi diagram clipped to `domain`: the box cut by the bisector with each
+/// Delaunay neighbour, in id order.
+LabelledPolygon convexCell(int i, const std::vector<Point2>& nuclei,
+                           const CompressedRows& neighbours, const Box& domain,
+                           double lengthTolerance) {
+  LabelledPolygon cell;
+  cell.vertex = {{domain.xmin, domain.ymin},
+                 {domain.xmax, domain.ymin},
+                 {domain.xmax, domain.ymax},
+                 {domain.xmin, domain.ymax}};
+  cell.label.assign(4, kBoundaryEdge);
+  for (int e = neighbours.start[i]; e < neighbours.start[i + 1]; ++e) {
+    const int j = neighbours.value[e];
+    const Point2 mid{0.5 * (nuclei[i].x + nuclei[j].x), 0.5 * (nuclei[i].y + nuclei[j].y)};
+    const Point2 normal{nuclei[j].x - nuclei[i].x, nuclei[j].y - nuclei[i].y};
+    const double planeTolerance = lengthTolerance * std::hypot(normal.x, normal.y);
+    cell = clip(cell, mid, normal, planeTolerance, j);
+  }
+  dropTinyEdges(cell, lengthTolerance);
+  return cell;
+}
+
 } // namespace
 
 Lattice clippedVoronoi(std::vector<Point2> nuclei, const Box& domain) {
@@ -142,23 +155,10 @@ Lattice clippedVoronoi(std::vector<Point2> nuclei, const Box& domain) {
   facet.reserve(edges);
   std::vector<int> facetStart(static_cast<std::size_t>(n) + 1, 0);
   for (int i = 0; i < n; ++i) {
-    LabelledPolygon cell;
-    cell.vertex = {{domain.xmin, domain.ymin},
-                   {domain.xmax, domain.ymin},
-                   {domain.xmax, domain.ymax},
-                   {domain.xmin, domain.ymax}};
-    cell.label.assign(4, kDomainEdge);
-    for (int e = neighbours.start[i]; e < neighbours.start[i + 1]; ++e) {
-      const int j = neighbours.value[e];
-      const Point2 mid{0.5 * (nuclei[i].x + nuclei[j].x), 0.5 * (nuclei[i].y + nuclei[j].y)};
-      const Point2 normal{nuclei[j].x - nuclei[i].x, nuclei[j].y - nuclei[i].y};
-      const double planeTolerance = lengthTolerance * std::hypot(normal.x, normal.y);
-      cell = clip(cell, mid, normal, planeTolerance, j);
-    }
-    dropTinyEdges(cell, lengthTolerance);
+    const LabelledPolygon cell = convexCell(i, nuclei, neighbours, domain, lengthTolerance);
     const int count = static_cast<int>(cell.vertex.size());
     for (int k = 0; k < count; ++k) {
-      if (cell.label[k] == kDomainEdge)
+      if (cell.label[k] == kBoundaryEdge)
         continue;
       const Point2& a = cell.vertex[k];
       const Point2& b = cell.vertex[(k + 1) % count];
@@ -207,6 +207,22 @@ Lattice clippedVoronoi(std::vector<Point2> nuclei, const Box& domain) {
   lattice.linkNode2.shrink_to_fit();
   lattice.facetLength.shrink_to_fit();
   return lattice;
+}
+
+Lattice clippedVoronoi(std::vector<Point2> nuclei, const MaterialRegion& material) {
+  const int n = static_cast<int>(nuclei.size());
+  if (n == 0)
+    throw std::invalid_argument("no nuclei to tessellate");
+  const Box bounds = material.bounds();
+  for (int i = 0; i < n; ++i)
+    if (!material.containsInterior(nuclei[i], 0.0))
+      throw std::invalid_argument("nucleus " + std::to_string(i) + " lies outside the material");
+  const CompressedRows neighbours = delaunayNeighbours(nuclei);
+  const double scale = std::max(bounds.xmax - bounds.xmin, bounds.ymax - bounds.ymin);
+  std::vector<LabelledPolygon> cells(static_cast<std::size_t>(n));
+  for (int i = 0; i < n; ++i)
+    cells[static_cast<std::size_t>(i)] = convexCell(i, nuclei, neighbours, bounds, 1e-10 * scale);
+  return clipCellsToMaterial(std::move(nuclei), cells, material);
 }
 
 } // namespace fracsim

@@ -4,6 +4,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <utility>
 
 namespace fracsim {
 
@@ -83,7 +84,34 @@ Overlap cellOverlap(const CellPose& a, const CellPose& b) {
   return cellOverlap(placed(a, first), placed(b, second));
 }
 
+namespace {
+
+/// Whether a placed cell's polygon turns left (or runs straight) at every vertex. The cells of a
+/// rectangle are; those clipped to a notch, a hole or a re-entrant corner may not be.
+bool isConvex(const PlacedCell& cell) {
+  for (int k = 0; k < cell.count; ++k) {
+    const Point2& p = cell.vertices[k == 0 ? cell.count - 1 : k - 1];
+    const Point2& q = cell.vertices[k];
+    const Point2& r = cell.vertices[k + 1 == cell.count ? 0 : k + 1];
+    const double ux = q.x - p.x, uy = q.y - p.y, vx = r.x - q.x, vy = r.y - q.y;
+    if (ux * vy - uy * vx < -1e-12 * (ux * ux + uy * uy + vx * vx + vy * vy))
+      return false;
+  }
+  return true;
+}
+
+} // namespace
+
 Overlap cellOverlap(const PlacedCell& a, const PlacedCell& b) {
+  // Sutherland-Hodgman below is exact when the clipping polygon, a, is convex, whatever b is: a
+  // non-convex a clips by b instead when b is convex (with both non-convex, the overlap is
+  // that with the part of a on the inner side of all its edges).
+  if (!isConvex(a) && isConvex(b)) {
+    Overlap swapped = cellOverlap(b, a);
+    for (int k = 0; k < 3; ++k)
+      std::swap(swapped.gradient[k], swapped.gradient[k + 3]);
+    return swapped;
+  }
   Overlap overlap;
   const int numClip = std::min(a.count, kMaxVertices / 2);
   const int numSubject = std::min(b.count, kMaxVertices / 2);

@@ -47,9 +47,10 @@ NumberRange anyNumber();
 
 /// Extra structure an array parameter must have.
 enum class ArrayShape {
-  Any,        ///< only the element range and the size
-  Box,        ///< {xmin, ymin, xmax, ymax} with xmax > xmin and ymax > ymin
-  Increasing, ///< strictly increasing elements
+  Any,         ///< only the element range and the size
+  Box,         ///< {xmin, ymin, xmax, ymax} with xmax > xmin and ymax > ymin
+  OptionalBox, ///< a Box, or empty (not given)
+  Increasing,  ///< strictly increasing elements
 };
 
 /// Declares a double parameter with a range.

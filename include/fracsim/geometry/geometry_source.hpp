@@ -2,9 +2,11 @@
 // Where a lattice comes from: one GeometrySource per value of Geometry/Type, registered by name.
 
 #include "fracsim/geometry/lattice.hpp"
+#include "fracsim/geometry/material_region.hpp"
 
 #include <Teuchos_ParameterList.hpp>
 
+#include <optional>
 #include <string>
 
 namespace fracsim {
@@ -26,6 +28,21 @@ public:
   /// Whether the source gives masses and inertias itself (File) instead of from the density.
   virtual bool givesMasses() const { return false; }
 };
+
+/// The shape a Voronoi or Regular lattice fills: `Domain` (a box) or `Boundary` (a polygon),
+/// minus `Holes`.
+struct SpecimenShape {
+  Box bounds;                             ///< the box, or the polygon's bounds [m]
+  std::optional<MaterialRegion> material; ///< the material, unless it is the whole box
+};
+
+/// Declares Domain, Boundary and Holes in a source's sublist; `cells` says what tiles them.
+void declareSpecimenParameters(Teuchos::ParameterList& list, const std::string& cells);
+
+/// The shape of a validated source sublist (`path` names it in messages). Throws InputError
+/// when Domain and Boundary are both given or neither, and for the polygons'
+/// faults (materialRegion()).
+SpecimenShape readSpecimenShape(const Teuchos::ParameterList& parameters, const std::string& path);
 
 /// The valid Geometry list: Type, Thickness and one sublist per registered source.
 Teuchos::ParameterList geometryValidParameters();

@@ -3,6 +3,7 @@
 // src/geometry/voronoi_tessellation.cpp; callers see plain data only.
 
 #include "fracsim/geometry/lattice.hpp"
+#include "fracsim/geometry/material_region.hpp"
 
 #include <cstdint>
 #include <vector>
@@ -15,6 +16,11 @@ namespace fracsim {
 /// Throws std::invalid_argument when the nuclei are empty, outside the domain or coincident.
 Lattice clippedVoronoi(std::vector<Point2> nuclei, const Box& domain);
 
+/// Cells of the Voronoi diagram of `nuclei` clipped to the material of a specimen of any shape
+/// (see clipCellsToMaterial()). Throws std::invalid_argument when the nuclei are empty, outside
+/// the material or coincident.
+Lattice clippedVoronoi(std::vector<Point2> nuclei, const MaterialRegion& material);
+
 /// Random sequential addition of round(area / cellSize^2) nuclei in `domain`, no two closer than
 /// minDistance, reproducible from `seed` on every platform (mt19937_64 and a fixed conversion),
 /// returned in the order of a Hilbert curve through the domain: cells with near ids are near
@@ -24,8 +30,22 @@ Lattice clippedVoronoi(std::vector<Point2> nuclei, const Box& domain);
 std::vector<Point2> randomNuclei(const Box& domain, double cellSize, double minDistance,
                                  std::uint64_t seed);
 
+/// The same in the material: candidates drawn in its bounds as in a box of that size and kept
+/// only inside the material (farther than 1e-6 of the minimum distance from its boundary), until
+/// round(material area / cellSize^2) are placed.
+std::vector<Point2> randomNuclei(const MaterialRegion& material, double cellSize,
+                                 double minDistance, std::uint64_t seed);
+
 /// Moves each nucleus to the centroid of its clipped Voronoi cell, `iterations` times (Lloyd).
 std::vector<Point2> lloydRelaxation(std::vector<Point2> nuclei, const Box& domain, int iterations);
+/// The same in the material; a nucleus whose cell's centroid falls outside stays where it is.
+std::vector<Point2> lloydRelaxation(std::vector<Point2> nuclei, const MaterialRegion& material,
+                                    int iterations);
+
+/// The nodes of `nodes` inside the material (farther than 1e-9 of its size from its boundary):
+/// a regular lattice of the material's bounds, cut to the specimen.
+std::vector<Point2> nodesInMaterial(const std::vector<Point2>& nodes,
+                                    const MaterialRegion& material);
 
 /// Nodes of a square lattice of pitch `spacing` whose cells tile `domain` exactly: nodes at the
 /// centres of round(W/s) x round(H/s) squares. Throws std::invalid_argument when the spacing
