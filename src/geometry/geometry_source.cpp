@@ -6,15 +6,15 @@
 
 namespace fracsim {
 
-void declareSpecimenParameters(Teuchos::ParameterList& list, const std::string& cells) {
+void declareSpecimenParameters(Teuchos::ParameterList& list, const std::string& boundaryNote) {
   declareDoubleArray(list, "Domain", {},
-                     "Rectangle {xmin, ymin, xmax, ymax} " + cells +
-                         "; give it or Boundary, not both [m]",
+                     "Rectangle {xmin, ymin, xmax, ymax} the cells tile; give it or Boundary, "
+                     "not both [m]",
                      anyNumber(), 4, ArrayShape::OptionalBox);
   declareDoubleArray(list, "Boundary", {},
-                     "A specimen of any shape: a simple polygon {x0, y0, x1, y1, ...}, "
-                     "counter-clockwise, that " +
-                         cells + " instead of a Domain [m]",
+                     "A specimen of any shape instead of a Domain: a simple polygon {x0, y0, "
+                     "x1, y1, ...}, counter-clockwise" +
+                         boundaryNote + " [m]",
                      anyNumber());
   Teuchos::ParameterList& holes = list.sublist(
       "Holes", false,

@@ -20,8 +20,8 @@ public:
     declareChoice(list, "Pattern", "Square", {"Square", "Triangular"},
                   "Square: nodes at the centres of s x s squares tiling the domain; Triangular: "
                   "rows s sqrt(3)/2 apart, alternate rows shifted by s/2");
-    declareSpecimenParameters(list, "the cells tile (a Boundary: its bounds hold the "
-                                    "pattern, and the nodes inside it are kept)");
+    declareSpecimenParameters(list, "; the pattern fills its bounding box (which the Spacing "
+                                    "must divide) and the nodes inside it are kept");
     declareDouble(list, "Spacing", 0.002,
                   "Distance s between neighbouring nodes; must divide the domain's width (and "
                   "height for Square) [m]",

@@ -18,7 +18,7 @@ class VoronoiSource : public GeometrySource {
 public:
   Teuchos::ParameterList validParameters() const override {
     Teuchos::ParameterList list("Voronoi");
-    declareSpecimenParameters(list, "the cells tile");
+    declareSpecimenParameters(list, "");
     declareDouble(list, "Cell Size", 0.002,
                   "Mean nucleus spacing s: the domain holds round(area / s^2) cells [m]",
                   positive());

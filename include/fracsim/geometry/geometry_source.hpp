@@ -36,8 +36,9 @@ struct SpecimenShape {
   std::optional<MaterialRegion> material; ///< the material, unless it is the whole box
 };
 
-/// Declares Domain, Boundary and Holes in a source's sublist; `cells` says what tiles them.
-void declareSpecimenParameters(Teuchos::ParameterList& list, const std::string& cells);
+/// Declares Domain, Boundary and Holes in a source's sublist; `boundaryNote` ends the
+/// Boundary's documentation with what the source does with it.
+void declareSpecimenParameters(Teuchos::ParameterList& list, const std::string& boundaryNote);
 
 /// The shape of a validated source sublist (`path` names it in messages). Throws InputError
 /// when Domain and Boundary are both given or neither, and for the polygons'
