@@ -7,6 +7,7 @@ add_library(fracsim_core SHARED
   base/parameters.cpp
   base/run_times.cpp
   base/stop_signals.cpp
+  geometry/cell_lookup.cpp
   geometry/file_source.cpp
   geometry/geometry_source.cpp
   geometry/lattice.cpp
@@ -22,6 +23,8 @@ add_library(fracsim_core SHARED
   io/output_settings.cpp
   io/progress.cpp
   io/run_output.cpp
+  io/sensor_settings.cpp
+  io/sensors.cpp
   loads/conditions.cpp
   loads/region.cpp
   loads/time_function.cpp

@@ -40,6 +40,9 @@ Teuchos::ParameterList outputValidParameters() {
       "force_displacement.csv: time, the mean u, v, psi of the selected nodes and the sum of "
       "the internal (link) forces on them; leave Region and Node IDs out for no such file");
   declareRegionParameters(history);
+  list.set("Sensors", sensorsValidParameters(),
+           "sensors.csv: time and the columns of each sensor (one sublist per sensor, any name), "
+           "a row at every tracked output step; no sensor, no file");
   return list;
 }
 
@@ -54,7 +57,8 @@ OutputSettings readOutputSettings(const Teuchos::ParameterList& list, const Latt
                           intArray(list, "Tracked Nodes"),
                           doubleArray(list, "Snapshot Times"),
                           {},
-                          list.get<double>("Picture Magnification")};
+                          list.get<double>("Picture Magnification"),
+                          {}};
   if (settings.directory.empty())
     throw InputError(path + "/Directory: must not be empty");
   const auto points = doubleArray(list, "Tracked Points");

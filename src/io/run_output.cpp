@@ -5,6 +5,7 @@
 #include "fracsim/io/crack_picture.hpp"
 #include "fracsim/io/output_directory.hpp"
 #include "fracsim/io/output_settings.hpp"
+#include "fracsim/io/sensors.hpp"
 
 #include <algorithm>
 #include <cstdio>
@@ -40,6 +41,7 @@ struct RunOutput::Impl {
   EnergyHistory energy;
   TrackedHistory tracked;
   std::unique_ptr<CsvFile> forceDisplacement;
+  std::unique_ptr<SensorHistory> sensors; ///< with Output/Sensors only
   std::string linksPath;
   const OutputDirectory& outputDirectory;
   std::size_t nextSnapshot = 0; ///< the first Snapshot Time not drawn yet
@@ -60,6 +62,9 @@ struct RunOutput::Impl {
     if (!o.forceDisplacementNodes.empty())
       forceDisplacement = std::make_unique<CsvFile>(directory.file("force_displacement.csv"),
                                                     "time,u,v,psi,fx,fy,moment", r == 0);
+    if (!o.sensors.empty())
+      sensors = std::make_unique<SensorHistory>(directory.file("sensors.csv"), o.sensors, l,
+                                                ownedPosition, c);
   }
 
   /// Sums per-node values of `source` (3 per owned node) over `nodes` across the ranks; with
@@ -137,6 +142,8 @@ void RunOutput::continueFrom(const std::string& previous, int untilStep, double 
   s.tracked.continueFrom((from / "tracked.csv").string(), until, trackedPeriod);
   if (s.forceDisplacement)
     s.forceDisplacement->copyRows((from / "force_displacement.csv").string(), until, fieldPeriod);
+  if (s.sensors)
+    s.sensors->continueFrom((from / "sensors.csv").string(), until, trackedPeriod);
   // The pictures the previous run drew before the restart time are the restarted run's too.
   const auto& snapshots = s.settings.snapshotTimes;
   while (s.nextSnapshot < snapshots.size() && snapshots[s.nextSnapshot] <= until) {
@@ -187,6 +194,8 @@ void RunOutput::write(const StepState& state) {
     for (std::size_t t = 0; t < trackedNodes.size(); ++t)
       s.tracked.write(state.time, trackedNodes[t], values[3 * t], values[3 * t + 1],
                       values[3 * t + 2]);
+    if (s.sensors)
+      s.sensors->write(state);
   }
   if (!state.fields)
     return;

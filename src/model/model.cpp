@@ -19,6 +19,9 @@ Model setUpModel(Teuchos::ParameterList deck, const std::string& deckDirectory) 
   model.time = readTimeSettings(deck.sublist("Time Integrator"), kDeckRoot + "/Time Integrator");
   model.stepper = createStepper(deck.sublist("Time Integrator"));
   model.output = readOutputSettings(deck.sublist("Output"), model.lattice, kDeckRoot + "/Output");
+  model.output.sensors =
+      readSensorSettings(deck.sublist("Output").sublist("Sensors"), model.lattice, model.conditions,
+                         kDeckRoot + "/Output/Sensors");
   model.deck = deck; // a copy: Teuchos::ParameterList has no move assignment
   model.deck.setName(kDeckRoot);
   return model;

@@ -326,6 +326,7 @@ public:
 
     // Work of the supports on prescribed dofs: the reaction M a + F_int - F_ext there, with
     // the acceleration of the prescribed motion, (p(t_{n+2}) - 2 p(t_{n+1}) + p(t_n)) / dt^2.
+    // The same reaction goes to the sensors (C v is 0 at prescribed dofs: Dynamics).
     double& supportWork = sums[LeapfrogSums::kSupportWork];
     if (!constrainedRows.empty()) {
       dynamics.prescribedRowValues(next + dt, prescribedAhead_);
@@ -342,6 +343,7 @@ public:
             m(row, 0) * (velocityAhead - halfThere) / dt + fi(row, 0) - load;
         supportWork += (0.5 * reaction_[i] + 0.5 * nextReaction) * (dt * halfThere);
         reaction_[i] = nextReaction;
+        state.supportReaction[i] = nextReaction;
       }
     }
     loads.advance();

@@ -46,6 +46,9 @@ Dynamics::Dynamics(RunContext& run, MotionState& state)
     run.system.internalForceAndTangent(zero, force, *initialStiffness_);
   }
   state.energy.kinetic = kineticEnergy(state.velocity);
+  // Each scheme takes a_0 from the equation of motion at every dof: no reaction at t = 0.
+  state.supportRows = ownedConditions_.constrainedRows();
+  state.supportReaction.assign(state.supportRows.size(), 0.0);
 }
 
 void Dynamics::externalForce(double t, Vector& force) const {

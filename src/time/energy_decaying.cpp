@@ -20,6 +20,7 @@
 
 #include <memory>
 #include <ostream>
+#include <vector>
 
 namespace fracsim {
 
@@ -213,6 +214,7 @@ public:
     state.velocity.update(1.0, dv, 1.0);
     state.energy.stored = system.internalForce(state.displacement, internal);
     state.energy.kinetic = dynamics.kineticEnergy(state.velocity);
+    setSupportReaction(next, h);
     return true;
   }
 
@@ -224,6 +226,25 @@ public:
   }
 
 private:
+  /// The supports' reaction after a step of length h to t, for the sensors: R = M (v_{n+1} -
+  /// v_n) / h + F_int(d_{n+1}) - F_ext(t) at the prescribed dofs (C v is 0 there: Dynamics).
+  void setSupportReaction(double t, double h) {
+    MotionState& state = *state_;
+    const Dynamics& dynamics = *dynamics_;
+    if (state.supportRows.empty())
+      return;
+    dynamics.loadedRowForces(t, loadedForces_);
+    const auto m = dynamics.mass().getLocalViewHost(Tpetra::Access::ReadOnly);
+    const auto jump = dv_->getLocalViewHost(Tpetra::Access::ReadOnly);
+    const auto fi = state.internalForce.getLocalViewHost(Tpetra::Access::ReadOnly);
+    for (std::size_t i = 0; i < state.supportRows.size(); ++i) {
+      const int row = state.supportRows[i];
+      const int slot = dynamics.loadedSlot(row);
+      const double load = slot >= 0 ? loadedForces_[slot] : 0.0;
+      state.supportReaction[i] = m(row, 0) * jump(row, 0) / h + fi(row, 0) - load;
+    }
+  }
+
   double alpha1_ = 0.0, alpha2_ = 0.0; ///< the deck's settings
   std::string internalForceName_;
   bool stressAveraged_ = true;
@@ -237,6 +258,7 @@ private:
       algorithmicForce_;
   std::unique_ptr<EnergyDecayingStep> nominal_; ///< the residual of a whole step
   std::unique_ptr<EnergyDecayingStep> cut_;     ///< the residual of a cut step, of its own length
+  std::vector<double> loadedForces_;            ///< F_ext at the loaded rows, for the reactions
   long totalIterations_ = 0;
 };
 

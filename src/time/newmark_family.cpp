@@ -192,9 +192,13 @@ bool NewmarkFamily::takeStep(int /*step*/, double t, double h, bool /*fieldStep*
     const auto f1 = nextInternal.getLocalViewHost(Tpetra::Access::ReadOnly);
     const auto pn = load.getLocalViewHost(Tpetra::Access::ReadOnly);
     const auto p1 = nextLoad.getLocalViewHost(Tpetra::Access::ReadOnly);
-    for (int row : dynamics.constrainedRows()) {
+    // The reaction at t_{n+1} goes to the sensors too (C v is 0 at prescribed dofs: Dynamics).
+    const auto& rows = dynamics.constrainedRows();
+    for (std::size_t i = 0; i < rows.size(); ++i) {
+      const int row = rows[i];
       rn(row, 0) = m(row, 0) * an(row, 0) + fn(row, 0) - pn(row, 0);
       r1(row, 0) = m(row, 0) * a1v(row, 0) + f1(row, 0) - p1(row, 0);
+      state.supportReaction[i] = r1(row, 0);
     }
   }
   mean.update(0.5, reactionNow, 0.5, reactionNext, 0.0);

@@ -61,6 +61,8 @@ public:
     ownedConditions_ =
         std::make_unique<OwnedConditions>(run.conditions, run.system.ownedNodes(), numNodes);
     run.system.setConstrainedDofs(constrained_, run.system.typicalStiffness());
+    state.supportRows = ownedConditions_->constrainedRows();
+    state.supportReaction.assign(state.supportRows.size(), 0.0);
     solver_ = std::make_unique<NonlinearSolver>(run.system, run.time.solver, Jacobian::Stiffness,
                                                 constrained_);
     problem_ = std::make_unique<StaticProblem>(run.system);
@@ -115,6 +117,13 @@ public:
     }
     state.energy.stored = system.internalForce(x, internal);
     system.commitContact();
+    // What the supports apply at equilibrium: R = F_int - F_ext at the prescribed dofs.
+    {
+      const auto fi = internal.getLocalViewHost(Tpetra::Access::ReadOnly);
+      const auto fe = problem_->externalForce().getLocalViewHost(Tpetra::Access::ReadOnly);
+      for (std::size_t i = 0; i < state.supportRows.size(); ++i)
+        state.supportReaction[i] = fi(state.supportRows[i], 0) - fe(state.supportRows[i], 0);
+    }
     // External work of loads and supports: at equilibrium they balance F_int, so the
     // trapezoidal rule on F_int . dx integrates their power.
     Vector increment(system.ownedMap());

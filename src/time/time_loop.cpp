@@ -127,6 +127,8 @@ void TimeLoop::writeNow(double t, bool fields, bool tracked) const {
   step.velocity = state_.atRest ? nullptr : velocity.data();
   step.internalForce = force.data();
   step.linkBroken = &run_.fracture.broken();
+  step.reactionRows = &state_.supportRows;
+  step.reaction = state_.supportReaction.data();
   step.energy = currentEnergy();
   run_.outputs.write(step);
 }

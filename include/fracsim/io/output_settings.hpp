@@ -1,7 +1,8 @@
 #pragma once
-// The Output list: where results go, how often, and which nodes are tracked.
+// The Output list: where results go, how often, which nodes are tracked, and the sensors.
 
 #include "fracsim/geometry/lattice.hpp"
+#include "fracsim/io/sensor_settings.hpp"
 
 #include <Teuchos_ParameterList.hpp>
 
@@ -20,13 +21,15 @@ struct OutputSettings {
   std::vector<double> snapshotTimes;       ///< times of crack-pattern pictures [s]
   std::vector<int> forceDisplacementNodes; ///< the region of force_displacement.csv (empty: none)
   double pictureMagnification = 1.0;       ///< displacement scale of the crack pictures
+  std::vector<SensorSettings> sensors;     ///< Output/Sensors, in deck order (empty: none)
 };
 
 /// The valid Output list.
 Teuchos::ParameterList outputValidParameters();
 
 /// The settings of a validated Output list; InputError naming `path` when a tracked node does
-/// not exist in `lattice` or the force-displacement region selects no cell.
+/// not exist in `lattice` or the force-displacement region selects no cell. The sensors are
+/// read apart (readSensorSettings), since they need the boundary conditions.
 OutputSettings readOutputSettings(const Teuchos::ParameterList& list, const Lattice& lattice,
                                   const std::string& path);
 

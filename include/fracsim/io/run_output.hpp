@@ -1,6 +1,7 @@
 #pragma once
-// Everything a run writes at its output steps (fields, energy, tracked nodes, force-displacement)
-// and at its end (link states), from the state each rank owns. Collective calls.
+// Everything a run writes at its output steps (fields, energy, tracked nodes, sensors,
+// force-displacement) and at its end (link states), from the state each rank owns. Collective
+// calls.
 
 #include "fracsim/io/field_writer.hpp"
 #include "fracsim/io/histories.hpp"
@@ -26,9 +27,13 @@ struct StepState {
   const double* velocity = nullptr;              ///< vx, vy, omega; nullptr: at rest
   const double* internalForce = nullptr;         ///< F_int [N, N, N m]; nullptr: zero
   const std::vector<char>* linkBroken = nullptr; ///< per global link; nullptr: all intact
+  /// The owned rows boundary conditions prescribe, ascending; nullptr: none.
+  const std::vector<int>* reactionRows = nullptr;
+  /// The force the supports apply to the lattice at reactionRows [N, N, N m]; nullptr: none.
+  const double* reaction = nullptr;
   EnergyTerms energy;
   bool fields = true;  ///< a field step: fields.h5, energy.csv, force_displacement.csv, pictures
-  bool tracked = true; ///< a tracked step: tracked.csv rows
+  bool tracked = true; ///< a tracked step: tracked.csv and sensors.csv rows
 };
 
 /// The output files of one run in its staging directory.
@@ -45,16 +50,17 @@ public:
   RunOutput& operator=(const RunOutput&) = delete;
 
   /// Appends one output step to fields.h5/.xdmf, energy.csv and, when the deck asks for it,
-  /// force_displacement.csv (a field step), and to tracked.csv (a tracked step).
+  /// force_displacement.csv (a field step), and to tracked.csv and, with sensors, sensors.csv
+  /// (a tracked step).
   void write(const StepState& state);
 
   /// Charges the writing to `times` from now on (null: not timed).
   void setRunTimes(RunTimes* times);
 
   /// Starts from the outputs of the run a restart continues, in `previous`, up to step
-  /// `untilStep` at time `until` [s]: its energy, tracked and force-displacement rows at the
-  /// output steps (every `fieldPeriod` and `trackedPeriod` seconds), its crack pictures, and its
-  /// fields: its fields.h5 becomes fields_until_step_<untilStep>.h5 (with the files of earlier
+  /// `untilStep` at time `until` [s]: its energy, tracked, sensor and force-displacement rows at
+  /// the output steps (every `fieldPeriod` and `trackedPeriod` seconds), its crack pictures, and
+  /// its fields: its fields.h5 becomes fields_until_step_<untilStep>.h5 (with the files of earlier
   /// restarts beside it), and fields.xdmf lists its output steps before this run's (rank 0
   /// copies; collective).
   void continueFrom(const std::string& previous, int untilStep, double until, double fieldPeriod,

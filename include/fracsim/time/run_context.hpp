@@ -6,6 +6,7 @@
 #include "fracsim/parallel/tpetra_types.hpp"
 
 #include <iosfwd>
+#include <vector>
 
 namespace fracsim {
 
@@ -45,6 +46,11 @@ struct MotionState {
   /// v_{n+1/2} here instead (one vector fewer).
   Vector acceleration;
   Vector internalForce; ///< F_int(d), with contact [N, N, N m]
+  /// The owned rows boundary conditions prescribe, ascending (set by the scheme).
+  std::vector<int> supportRows;
+  /// The force the supports apply to the lattice at supportRows [N, N, N m]: R = M a + C v +
+  /// F_int - F_ext in dynamic schemes, F_int - F_ext in Static (docs/outputs.md, sensors.csv).
+  std::vector<double> supportReaction;
   /// The energy terms the scheme accumulates; fracture and contact live in their owners
   /// (TimeLoop::currentEnergy() has them all).
   EnergyTerms energy;

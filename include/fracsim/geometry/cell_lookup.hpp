@@ -1,0 +1,17 @@
+#pragma once
+// Which cell a reference point of the material lies in: the sensors of Output/Sensors follow the
+// material point through the rigid motion of its cell.
+
+#include "fracsim/geometry/lattice.hpp"
+
+namespace fracsim {
+
+/// Whether `point` lies in the closed polygon of `count` vertices (either orientation) [m].
+bool polygonContains(const Point2* vertices, int count, const Point2& point);
+
+/// The cell whose polygon contains the reference point `point` [m] (the lowest id when it lies
+/// on a shared facet), or -1 when it lies outside the material. Lattices without polygons (File
+/// geometry) have no material outline: there it is the cell of the nearest nucleus, never -1.
+int cellContaining(const Lattice& lattice, const Point2& point);
+
+} // namespace fracsim
