@@ -39,6 +39,8 @@ fracsim_unit_test(dof_layout_test dof_layout_test.cpp MPI)
 fracsim_unit_test(jacobian_graph_test jacobian_graph_test.cpp MPI)
 # The reduced decks of tests/regression against their stored key numbers (issue 6).
 fracsim_unit_test(regression_test regression_test.cpp MPI)
+# Output/Sensors against hand-worked values, and on 1 and 2 ranks.
+fracsim_unit_test(sensors_test sensors_test.cpp MPI)
 
 # The program itself, as users run it: exit codes, messages, and an untouched results folder.
 add_test(NAME cli_bad_decks

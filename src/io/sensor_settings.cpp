@@ -119,8 +119,8 @@ std::vector<SensorSettings> readSensorSettings(const Teuchos::ParameterList& lis
     const std::string own = parameterOf(sensor.type);
     for (const char* other : {"Condition", "Point", "Points"})
       if (other != own && item.isParameter(other))
-        throw InputError(where + "/" + other + ": does not apply to a " +
-                         item.get<std::string>("Type") + " sensor" +
+        throw InputError(where + "/" + other + ": does not apply to Type " +
+                         item.get<std::string>("Type") +
                          (own.empty() ? " (it takes no parameter)" : " (it takes " + own + ")"));
     if (!own.empty() && !item.isParameter(own))
       throw InputError(where + ": a " + item.get<std::string>("Type") +
