@@ -3,6 +3,7 @@
 # and restarted from its checkpoint ends with the same energy.csv, tracked.csv and links.csv,
 # byte for byte, as the run that was never stopped, and so does a restart from a periodic
 # checkpoint (after step RESTART_STEP; the deck's own Checkpoint Interval, or 1000 steps added).
+# Sensors of every type are added to the deck: sensors.csv continues byte for byte too.
 # With MPIEXEC the periodic checkpoint is also restarted on 2 ranks: the same tracked
 # displacements and broken links. Bad restarts are refused with the option named.
 cmake_minimum_required(VERSION 3.21)
@@ -19,6 +20,18 @@ if(NOT deck MATCHES "Checkpoint Interval")
     message(FATAL_ERROR "the deck has no Output/Interval of 125 to add the checkpoints to")
   endif()
 endif()
+# A sensor of each type (the decks are 0.4 m x 0.1 m beams on a "left support" and a "right
+# support").
+string(REPLACE "<ParameterList name=\"Output\">" "<ParameterList name=\"Output\">
+    <ParameterList name=\"Sensors\">
+      <ParameterList name=\"left\"><Parameter name=\"Type\" type=\"string\" value=\"Reaction\"/>
+        <Parameter name=\"Condition\" type=\"string\" value=\"left support\"/></ParameterList>
+      <ParameterList name=\"bottom\"><Parameter name=\"Type\" type=\"string\" value=\"Displacement\"/>
+        <Parameter name=\"Point\" type=\"Array(double)\" value=\"{0.2, 0.001}\"/></ParameterList>
+      <ParameterList name=\"cmod\"><Parameter name=\"Type\" type=\"string\" value=\"Opening\"/>
+        <Parameter name=\"Points\" type=\"Array(double)\" value=\"{0.19, 0.001, 0.21, 0.001}\"/></ParameterList>
+      <ParameterList name=\"cracks\"><Parameter name=\"Type\" type=\"string\" value=\"Cracks\"/></ParameterList>
+    </ParameterList>" deck "${deck}")
 if(NOT deck MATCHES "name=\"Directory\" type=\"string\" value=\"([^\"]+)\"")
   message(FATAL_ERROR "the deck names no Output/Directory")
 endif()
@@ -42,7 +55,7 @@ function(expect_same_files what)
   endforeach()
 endfunction()
 function(expect_same_histories what)
-  expect_same_files("${what}" energy.csv tracked.csv links.csv)
+  expect_same_files("${what}" energy.csv tracked.csv sensors.csv links.csv)
   # fields.xdmf is one time series, the same steps as the uninterrupted run's, and every file it
   # points into is there.
   file(STRINGS "${WORK}/full/fields.xdmf" full_times REGEX "<Time Value")
@@ -85,6 +98,19 @@ if(MPIEXEC)
     message(FATAL_ERROR "the restart on 2 ranks failed: ${out}${err}")
   endif()
   expect_same_files("restarted on 2 ranks" tracked.csv links.csv)
+  # The sensors but the reactions, which 2 ranks sum in another order, are the same numbers.
+  foreach(tree full ${results})
+    file(STRINGS "${WORK}/${tree}/sensors.csv" rows)
+    set(kept "")
+    foreach(row IN LISTS rows)
+      string(REGEX REPLACE "^([^,]*),[^,]*,[^,]*,[^,]*," "\\1," row "${row}")
+      list(APPEND kept "${row}")
+    endforeach()
+    set(sensors_${tree} "${kept}")
+  endforeach()
+  if(NOT sensors_full STREQUAL sensors_${results})
+    message(FATAL_ERROR "restarted on 2 ranks: sensors.csv differs from the uninterrupted run's")
+  endif()
 endif()
 
 # Stopped by SIGTERM: the checkpoint it writes when it stops.
