@@ -43,7 +43,6 @@ int cellOf(const Lattice& lattice, const Point2& point, const std::string& where
   const int cell = cellContaining(lattice, point);
   if (cell < 0) {
     std::ostringstream message;
-    message.precision(17);
     message << where << ": the point (" << point.x << ", " << point.y
             << ") lies outside the material (in no cell)";
     throw InputError(message.str());
