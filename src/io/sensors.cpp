@@ -7,6 +7,8 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstdint>
+#include <cstring>
 #include <fstream>
 
 namespace fracsim {
@@ -25,6 +27,29 @@ double distanceChange(double dx, double dy, double du, double dv) {
     return 0.0;
   return (2.0 * (dx * du + dy * dv) + (du * du + dv * dv)) / sum;
 }
+
+namespace {
+
+/// The ids of the links `flags` marks, ascending, into `ids`. Eight flags at a time: most links
+/// are intact, and a flag by flag scan of 3e5 links was most of a sensor row's cost.
+void brokenLinks(const std::vector<char>& flags, std::vector<int>& ids) {
+  const std::size_t count = flags.size();
+  std::size_t k = 0;
+  for (; k + 8 <= count; k += 8) {
+    std::uint64_t word = 0;
+    std::memcpy(&word, flags.data() + k, sizeof word);
+    if (word == 0)
+      continue;
+    for (std::size_t j = k; j < k + 8; ++j)
+      if (flags[j])
+        ids.push_back(static_cast<int>(j));
+  }
+  for (; k < count; ++k)
+    if (flags[k])
+      ids.push_back(static_cast<int>(k));
+}
+
+} // namespace
 
 struct SensorHistory::Impl {
   const std::vector<SensorSettings>& sensors;
@@ -130,9 +155,7 @@ void SensorHistory::write(const StepState& state) {
   Impl& s = *impl_;
   s.broken.clear();
   if (s.cracks && state.linkBroken != nullptr)
-    for (int k = 0; k < s.lattice.numLinks(); ++k)
-      if ((*state.linkBroken)[k])
-        s.broken.push_back(k);
+    brokenLinks(*state.linkBroken, s.broken);
   s.buffer.assign(s.fixedValues + 6 * s.broken.size(), 0.0);
   // What this rank owns: its supports' reactions, the displacements of its cells.
   for (std::size_t k = 0; k < s.sensors.size(); ++k) {
