@@ -147,8 +147,8 @@ else()
   expect_same_histories("stopped by SIGTERM and restarted")
 endif()
 
-# Bad restarts: no such file, not a checkpoint, another scheme, another lattice. Each exits 1
-# with a message matching `pattern`.
+# Bad restarts: no such file, not a checkpoint, another scheme, other sensors, another lattice.
+# Each exits 1 with a message matching `pattern`.
 function(expect_refused what deck checkpoint pattern)
   run("${FRACSIM}" --xml=${deck} --quiet --restart=${checkpoint})
   if(NOT status EQUAL 1 OR NOT err MATCHES "${pattern}")
@@ -163,6 +163,10 @@ string(REPLACE "value=\"${SCHEME}\"" "value=\"Energy Decaying\"" other "${deck}"
 file(WRITE "${WORK}/other_scheme.xml" "${other}")
 expect_refused("a checkpoint of another scheme" other_scheme.xml full/checkpoint.h5
                "--restart: the checkpoint 'full/checkpoint.h5' was written by a ${SCHEME} run; the deck's Time Integrator/Type is Energy Decaying")
+string(REPLACE "<ParameterList name=\"cracks\">" "<ParameterList name=\"crack\">" renamed "${deck}")
+file(WRITE "${WORK}/other_sensors.xml" "${renamed}")
+expect_refused("a deck with other sensors" other_sensors.xml full/checkpoint.h5
+               "--restart: the run continued wrote no sensors.csv with the columns of this deck's Output/Sensors")
 string(REPLACE "{0.0, 0.0, 0.4, 0.1}" "{0.0, 0.0, 0.4, 0.12}" taller "${deck}")
 file(WRITE "${WORK}/taller.xml" "${taller}")
 expect_refused("a checkpoint of another lattice" taller.xml full/checkpoint.h5
