@@ -10,6 +10,7 @@
 #include "fracsim/parallel/partition.hpp"
 
 #include "test_support.hpp"
+#include "two_node_decks.hpp"
 
 #include <gtest/gtest.h>
 #include <hdf5.h>
@@ -127,6 +128,8 @@ TEST(FieldWriter, RereadsToTheSameNumbersOnEveryRankCount) {
   const auto vertexDisplacement =
       readDataset<double>(file, "/step_000001/vertex_displacement", H5T_NATIVE_DOUBLE);
   const auto broken = readDataset<int>(file, "/step_000001/link_broken", H5T_NATIVE_INT);
+  const auto opening = readDataset<double>(file, "/step_000001/crack_opening", H5T_NATIVE_DOUBLE);
+  const auto sliding = readDataset<double>(file, "/step_000001/crack_sliding", H5T_NATIVE_DOUBLE);
   double time = -1.0;
   const hid_t group = H5Gopen2(file, "/step_000001", H5P_DEFAULT);
   const hid_t attribute = H5Aopen(group, "time", H5P_DEFAULT);
@@ -172,12 +175,42 @@ TEST(FieldWriter, RereadsToTheSameNumbersOnEveryRankCount) {
     t += 2 + lattice.numCellVertices(id);
   }
   EXPECT_EQ(t, topology.size());
+  const auto firstOfRank1 = size() > 1 ? blockOfNodes(lattice.numNodes(), 1, size()).front() : 0;
+  int crossing = 0; // broken links whose two nodes are on different ranks
   for (std::size_t row = 0; row < linkId.size(); ++row) {
     const int k = static_cast<int>(linkId[row]);
     EXPECT_EQ(linkRows[2 * row], rowOf[lattice.linkNode1[k]]);
     EXPECT_EQ(linkRows[2 * row + 1], rowOf[lattice.linkNode2[k]]);
     EXPECT_EQ(facet[row], lattice.facetLength[k]);
     EXPECT_EQ(broken[row], k % 3 == 0 ? 1 : 0);
+    // A broken link's crack: the faces at its midpoint M, each carried rigidly by its cell
+    // (X + u + R(psi) (M - X)), seen along the link axis turned by the cells' mean rotation.
+    // On 2 ranks many links have their second node on the other rank.
+    double expectedOpening = 0.0, expectedSliding = 0.0;
+    if (k % 3 == 0) {
+      const Point2 &a = lattice.nucleus[lattice.linkNode1[k]],
+                   &b = lattice.nucleus[lattice.linkNode2[k]];
+      const double mx = 0.5 * (a.x + b.x), my = 0.5 * (a.y + b.y);
+      const auto sa = state(lattice.linkNode1[k]), sb = state(lattice.linkNode2[k]);
+      auto face = [&](const Point2& x, const std::array<double, 3>& s, double& fx, double& fy) {
+        fx = x.x + s[0] + std::cos(s[2]) * (mx - x.x) - std::sin(s[2]) * (my - x.y);
+        fy = x.y + s[1] + std::sin(s[2]) * (mx - x.x) + std::cos(s[2]) * (my - x.y);
+      };
+      double ax, ay, bx, by;
+      face(a, sa, ax, ay);
+      face(b, sb, bx, by);
+      const double axis = std::atan2(b.y - a.y, b.x - a.x) + 0.5 * (sa[2] + sb[2]);
+      expectedOpening = (bx - ax) * std::cos(axis) + (by - ay) * std::sin(axis);
+      expectedSliding = -(bx - ax) * std::sin(axis) + (by - ay) * std::cos(axis);
+    }
+    EXPECT_NEAR(opening[row], expectedOpening, 1e-15) << "link " << k;
+    EXPECT_NEAR(sliding[row], expectedSliding, 1e-15) << "link " << k;
+    if (k % 3 == 0 &&
+        (lattice.linkNode1[k] < firstOfRank1) != (lattice.linkNode2[k] < firstOfRank1))
+      ++crossing;
+  }
+  if (size() == 2) {
+    EXPECT_GT(crossing, 3);
   }
 
   std::ifstream xdmf(dir / "fields.xdmf");
@@ -185,9 +218,81 @@ TEST(FieldWriter, RereadsToTheSameNumbersOnEveryRankCount) {
   text << xdmf.rdbuf();
   EXPECT_NE(text.str().find("<Time Value=\"2.5000000000000002e-06\"/>"), std::string::npos);
   EXPECT_NE(text.str().find("fields.h5:/step_000001/vertex_displacement"), std::string::npos);
+  EXPECT_NE(text.str().find("<Attribute Name=\"crack_opening\" AttributeType=\"Scalar\" "
+                            "Center=\"Cell\"><DataItem Dimensions=\"" +
+                            std::to_string(lattice.numLinks()) +
+                            "\" NumberType=\"Float\" Precision=\"8\" "
+                            "Format=\"HDF\">fields.h5:/step_000001/crack_opening</DataItem>"),
+            std::string::npos);
+  EXPECT_NE(text.str().find("fields.h5:/step_000001/crack_sliding"), std::string::npos);
   EXPECT_NE(text.str().find("TopologyType=\"Mixed\" NumberOfElements=\"" +
                             std::to_string(lattice.numNodes()) + "\""),
             std::string::npos);
+}
+
+TEST(CrackFields, ABrokenLinkOpensAndSlidesByWhatItsCellWasMoved) {
+  // Two cells 1 cm apart along x, the link from 0 to 1 with a tiny strain threshold; cell 0
+  // clamped, cell 1 moved by the load factor t times (U, V) without rotation in 4 static load
+  // steps. The link breaks at the first step, after which its facet (normal +x) opens by t U
+  // and slides by t V (cell 2 counter-clockwise past cell 1: +y); before that it is intact and
+  // the crack fields are 0. On 2 ranks each cell is on its own rank, so the rank that writes the
+  // link fetches cell 1's displacement from the other.
+  constexpr double kU = 1.0e-4, kV = -3.0e-5;
+  const fs::path dir = fracsim::testing::scratch("output", "crack_fields");
+  if (rank() == 0) {
+    fracsim::testing::writeTwoNodes(dir, 1.0, 1e-4, 0.01);
+    std::ofstream(dir / "links.csv") << "i,j,width,eps_cr,psi_cr\n0,1,0.01,1e-6,1.0\n";
+  }
+  auto held = [](const std::string& name, const std::string& dof, double value) {
+    std::ostringstream condition;
+    condition.precision(17);
+    condition << "    <ParameterList name=\"" << name
+              << "\"><Parameter name=\"Node IDs\" type=\"Array(int)\" value=\"{1}\"/>\n"
+              << "      <Parameter name=\"Dofs\" type=\"string\" value=\"" << dof << "\"/>\n"
+              << "      <Parameter name=\"Displacement\" type=\"double\" value=\"" << value
+              << "\"/>\n      <ParameterList name=\"Time Function\"><Parameter name=\"Type\" "
+                 "type=\"string\" value=\"Ramp\"/>\n        <Parameter name=\"Duration\" "
+                 "type=\"double\" value=\"1.0\"/></ParameterList></ParameterList>\n";
+    return condition.str();
+  };
+  const std::string conditions =
+      R"xml(  <ParameterList name="Boundary Conditions">
+    <ParameterList name="clamp"><Parameter name="Node IDs" type="Array(int)" value="{0}"/>
+      <Parameter name="Dofs" type="string" value="u v psi"/></ParameterList>
+)xml" +
+      held("pull", "u", kU) + held("shear", "v", kV) + held("turn", "psi", 0.0) +
+      "  </ParameterList>\n";
+  std::string deck = fracsim::testing::twoNodeDeck(
+      conditions, R"xml(    <Parameter name="Type" type="string" value="Static"/>
+    <ParameterList name="Static"><Parameter name="Load Steps" type="int" value="4"/></ParameterList>
+)xml",
+      0.25, 1.0);
+  const std::string off = R"xml(<Parameter name="Enabled" type="bool" value="false"/>)xml";
+  ASSERT_NE(deck.find(off), std::string::npos);
+  deck.replace(deck.find(off), off.size(),
+               R"xml(<Parameter name="Enabled" type="bool" value="true"/>)xml");
+  ASSERT_EQ(fracsim::testing::runDeckChecked(dir, deck), 0);
+  if (rank() != 0)
+    return;
+
+  const hid_t file = H5Fopen((dir / "results" / "fields.h5").c_str(), H5F_ACC_RDONLY, H5P_DEFAULT);
+  ASSERT_GE(file, 0);
+  for (int step = 0; step <= 4; ++step) {
+    char group[32];
+    std::snprintf(group, sizeof group, "/step_%06d/", step);
+    const auto broken = readDataset<int>(file, group + std::string("link_broken"), H5T_NATIVE_INT);
+    const auto opening =
+        readDataset<double>(file, group + std::string("crack_opening"), H5T_NATIVE_DOUBLE);
+    const auto sliding =
+        readDataset<double>(file, group + std::string("crack_sliding"), H5T_NATIVE_DOUBLE);
+    ASSERT_EQ(opening.size(), 1u);
+    ASSERT_EQ(sliding.size(), 1u);
+    const double t = 0.25 * step;
+    EXPECT_EQ(broken[0], step > 0 ? 1 : 0) << "step " << step;
+    EXPECT_NEAR(opening[0], t * kU, 1e-18) << "step " << step;
+    EXPECT_NEAR(sliding[0], t * kV, 1e-18) << "step " << step;
+  }
+  H5Fclose(file);
 }
 
 TEST(Histories, HeadersAreTheContracts) {

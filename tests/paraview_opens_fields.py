@@ -15,6 +15,10 @@ assert lines.GetNumberOfCells() == links, lines.GetNumberOfCells()
 for name in ("damage", "rotation", "velocity", "node_id"):
     assert polygons.GetCellData().GetArray(name) is not None, name
 assert polygons.GetPointData().GetArray("displacement") is not None
-assert lines.GetCellData().GetArray("broken") is not None
+for name in ("broken", "crack_opening", "crack_sliding", "link_id"):
+    assert lines.GetCellData().GetArray(name) is not None, name
+# Only broken links have a crack: the opening is 0 wherever "broken" is.
+broken, opening = lines.GetCellData().GetArray("broken"), lines.GetCellData().GetArray("crack_opening")
+assert all(opening.GetValue(k) == 0.0 for k in range(links) if broken.GetValue(k) == 0)
 WarpByVector(Input=reader, Vectors=["POINTS", "displacement"]).UpdatePipeline()
 print("ParaView reads", cells, "polygons and", links, "links")

@@ -2,6 +2,7 @@
 
 #include "fracsim/base/errors.hpp"
 #include "fracsim/base/mpi.hpp"
+#include "fracsim/base/remote_node_values.hpp"
 #include "fracsim/physics/rigid_motion.hpp"
 
 #include <hdf5.h>
@@ -12,6 +13,7 @@
 #include <filesystem>
 #include <fstream>
 #include <numeric>
+#include <optional>
 #include <sstream>
 
 namespace fracsim {
@@ -144,9 +146,14 @@ struct FieldWriter::Impl {
   bool polygons = false;
   Block nodes, links, vertices, topology;
   const Lattice* lattice = nullptr;
-  const std::vector<int>* ownedNodes = nullptr; ///< the caller's, which outlive the writer
+  const std::vector<int>* ownedNodes = nullptr;   ///< the caller's, which outlive the writer
+  const std::vector<int>* ownedLinkIds = nullptr; ///< the caller's too
   /// Per owned cell, the row of its first vertex among this rank's vertices, and the end.
   std::vector<long long> firstVertex;
+  /// Per owned link, where each of its two nodes' displacements is: i >= 0, owned node i;
+  /// i < 0, the remote node -1 - i, whose values `remote` fetches from its owner.
+  std::vector<int> linkEnds;
+  std::optional<RemoteNodeValues> remote;
   std::vector<double> times;
   std::streamoff xdmfBodyEnd = 0; ///< where the closing tags start in fields.xdmf
   std::string earlierGrids;       ///< the steps of the run a restart continues
@@ -184,6 +191,7 @@ FieldWriter::FieldWriter(MPI_Comm comm, const std::string& h5Path, const std::st
   s.xdmfPath = xdmfPath;
   s.polygons = lattice.hasPolygons();
   s.ownedNodes = &ownedNodes;
+  s.ownedLinkIds = &ownedLinks;
 
   int size = 1;
   MPI_Comm_size(comm, &size);
@@ -202,6 +210,27 @@ FieldWriter::FieldWriter(MPI_Comm comm, const std::string& h5Path, const std::st
 
   s.nodes = blockOf(comm, localCount);
   s.links = blockOf(comm, static_cast<long long>(ownedLinks.size()));
+
+  // A link's second node may be another rank's: the crack fields fetch its displacement.
+  std::vector<int> owner(allOwned.size());
+  for (int r = 0; r < size; ++r)
+    for (int row = displacements[r]; row < displacements[r] + counts[r]; ++row)
+      owner[allOwned[row]] = r;
+  std::vector<int> remoteNodes, remoteIndex(allOwned.size(), -1);
+  s.linkEnds.reserve(2 * ownedLinks.size());
+  for (int k : ownedLinks)
+    for (int node : {lattice.linkNode1[k], lattice.linkNode2[k]}) {
+      if (owner[node] == s.rank) {
+        s.linkEnds.push_back(static_cast<int>(rowOfNode[node] - s.nodes.offset));
+        continue;
+      }
+      if (remoteIndex[node] < 0) {
+        remoteIndex[node] = static_cast<int>(remoteNodes.size());
+        remoteNodes.push_back(node);
+      }
+      s.linkEnds.push_back(-1 - remoteIndex[node]);
+    }
+  s.remote.emplace(remoteNodes, owner, ownedNodes, comm);
 
   // Cell polygons (or single points for File geometry) with their own vertex copies, so that
   // each cell moves rigidly and cracks open in the picture.
@@ -374,6 +403,31 @@ void FieldWriter::write(const FieldStep& step) {
             });
       });
   writeRows(group, "link_broken", step.linkBroken, 1, s.links);
+  // Crack fields: the separation of a broken link's facet faces at its midpoint, 0 on intact
+  // links (whose faces are bonded: what separates them there is elastic strain, not a crack).
+  const std::vector<double> remote = s.remote->fetch(step.displacement, 3);
+  auto crackField = [&](double FacetSeparation::*part) {
+    return rowsBy<double>(1, [&, part](long long i, double* row) {
+      row[0] = 0.0;
+      if (!step.linkBroken[static_cast<std::size_t>(i)])
+        return;
+      const int k = (*s.ownedLinkIds)[static_cast<std::size_t>(i)];
+      const double* d[2];
+      for (int e = 0; e < 2; ++e) {
+        const int at = s.linkEnds[static_cast<std::size_t>(2 * i + e)];
+        d[e] = at >= 0 ? step.displacement + 3 * static_cast<std::ptrdiff_t>(at)
+                       : remote.data() + 3 * static_cast<std::ptrdiff_t>(-1 - at);
+      }
+      const FacetSeparation separation = facetSeparation(
+          s.lattice->nucleus[s.lattice->linkNode1[k]], s.lattice->nucleus[s.lattice->linkNode2[k]],
+          d[0][0], d[0][1], d[0][2], d[1][0], d[1][1], d[1][2]);
+      row[0] = separation.*part;
+    });
+  };
+  writeRowsInPieces<double>(group, "crack_opening", 1, s.links,
+                            crackField(&FacetSeparation::opening));
+  writeRowsInPieces<double>(group, "crack_sliding", 1, s.links,
+                            crackField(&FacetSeparation::sliding));
   H5Gclose(group);
   H5Fflush(s.file, H5F_SCOPE_GLOBAL);
   s.times.push_back(step.time);
@@ -434,6 +488,8 @@ void FieldWriter::Impl::appendXdmfStep() {
         << dataItem(f, "/lattice/nucleus", nodes.total, 3, "Float") << "</Geometry>\n";
       attribute("displacement", "Vector", "Node", g + "displacement", nodes.total, 3, "Float");
       attribute("broken", "Scalar", "Cell", g + "link_broken", links.total, 1, "Int", 4);
+      attribute("crack_opening", "Scalar", "Cell", g + "crack_opening", links.total, 1, "Float");
+      attribute("crack_sliding", "Scalar", "Cell", g + "crack_sliding", links.total, 1, "Float");
       attribute("link_id", "Scalar", "Cell", "/lattice/link_id", links.total, 1, "Int");
       x << "    </Grid>\n";
     }

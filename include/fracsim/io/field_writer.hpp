@@ -1,8 +1,9 @@
 #pragma once
 // fields.h5 and its XDMF sidecar fields.xdmf, which ParaView opens as a time series of two
 // blocks: "cells" (the cell polygons, moved rigidly with their nodes) and "links" (lines
-// between the nuclei). Each rank writes the rows of its own cells and links with parallel HDF5;
-// rows follow rank order, and /lattice/node_id and /lattice/link_id give the global ids.
+// between the nuclei, with the link state and the opening and sliding of the cracks). Each rank
+// writes the rows of its own cells and links with parallel HDF5; rows follow rank order, and
+// /lattice/node_id and /lattice/link_id give the global ids.
 
 #include "fracsim/geometry/lattice.hpp"
 
@@ -30,8 +31,8 @@ class FieldWriter {
 public:
   /// Creates `h5Path` with the lattice and prepares `xdmfPath`. `ownedNodes` and `ownedLinks`
   /// are the global ids this rank writes; together the ranks own each exactly once. The steps
-  /// read the cell polygons from `lattice` and the ids from `ownedNodes`, which must outlive
-  /// the writer.
+  /// read the cell polygons from `lattice` and the ids from `ownedNodes` and `ownedLinks`,
+  /// which must outlive the writer (collective).
   FieldWriter(MPI_Comm comm, const std::string& h5Path, const std::string& xdmfPath,
               const Lattice& lattice, const std::vector<int>& ownedNodes,
               const std::vector<int>& ownedLinks);
@@ -39,7 +40,9 @@ public:
   FieldWriter(const FieldWriter&) = delete;
   FieldWriter& operator=(const FieldWriter&) = delete;
 
-  /// Appends one step to fields.h5 (flushed) and rewrites fields.xdmf to list it.
+  /// Appends one step to fields.h5 (flushed) and rewrites fields.xdmf to list it; the crack
+  /// fields of links whose second node another rank owns take its displacement from there
+  /// (collective).
   void write(const FieldStep& step);
 
   /// Makes fields.xdmf begin with `grids`, the <Grid> elements of the steps of the run a
