@@ -122,6 +122,10 @@ TEST(Deck, OutOfRangeValuesNamePathAndRange) {
                   "\"Voronoi\"; did you mean \"Voronoi\"?");
   EXPECT_CONTAINS(errorAfter([](ParameterList& d) { d.sublist("Output").set("Interval", 0); }),
                   "fracsim/Output/Interval: must be in [1, 2e+09], got 0");
+  EXPECT_CONTAINS(errorAfter([](ParameterList& d) {
+                    d.sublist("Output").set("Picture Crack Width Scale", -1.0);
+                  }),
+                  "fracsim/Output/Picture Crack Width Scale: must be >= 0, got -1");
 }
 
 TEST(Deck, InconsistentDecksNameThePath) {

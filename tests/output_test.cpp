@@ -4,6 +4,7 @@
 
 #include "fracsim/base/run_times.hpp"
 #include "fracsim/geometry/tessellation.hpp"
+#include "fracsim/io/crack_picture.hpp"
 #include "fracsim/io/field_writer.hpp"
 #include "fracsim/io/histories.hpp"
 #include "fracsim/io/output_directory.hpp"
@@ -12,6 +13,7 @@
 #include "test_support.hpp"
 #include "two_node_decks.hpp"
 
+#include <cairo.h>
 #include <gtest/gtest.h>
 #include <hdf5.h>
 #include <mpi.h>
@@ -65,6 +67,30 @@ template <class T> std::vector<T> readDataset(hid_t file, const std::string& nam
   H5Sclose(space);
   H5Dclose(dataset);
   return values;
+}
+
+/// The bytes of a file.
+std::string fileBytes(const fs::path& path) {
+  std::ifstream in(path, std::ios::binary);
+  return {std::istreambuf_iterator<char>(in), std::istreambuf_iterator<char>()};
+}
+
+/// How many pixels of a PNG are black or nearly (the cracks, the scale bar and the text).
+long darkPixels(const fs::path& path) {
+  cairo_surface_t* image = cairo_image_surface_create_from_png(path.c_str());
+  EXPECT_EQ(cairo_surface_status(image), CAIRO_STATUS_SUCCESS) << path;
+  const unsigned char* data = cairo_image_surface_get_data(image);
+  const int width = cairo_image_surface_get_width(image),
+            height = cairo_image_surface_get_height(image),
+            stride = cairo_image_surface_get_stride(image);
+  long dark = 0;
+  for (int y = 0; y < height; ++y)
+    for (int x = 0; x < width; ++x) {
+      const unsigned char* pixel = data + y * stride + 4 * x; // B, G, R, unused
+      dark += pixel[0] < 40 && pixel[1] < 40 && pixel[2] < 40;
+    }
+  cairo_surface_destroy(image);
+  return dark;
 }
 
 std::string firstLine(const fs::path& path) {
@@ -388,6 +414,64 @@ TEST(CrackPictures, DrawnAtTheSnapshotTimesAsPngFiles) {
     const unsigned width = (header[16] << 24) | (header[17] << 16) | (header[18] << 8) | header[19];
     EXPECT_EQ(width, 1600u) << name;
   }
+}
+
+TEST(CrackPictures, CrackWidthScaleDrawsCracksAsWideAsTheyOpen) {
+  // A 2 x 1 cm Voronoi block cut through at x = 1 cm: the cells right of the cut moved 20 um
+  // to the right, the links across the cut broken, each facet opening by the shift's component
+  // along its link. In the 1600-pixel picture (about 74 000 pixels per metre) the uniform crack
+  // line is about 4.4 pixels wide; scale 20 draws a facet opening by the full 20 um 30 pixels
+  // wide and scale 1 as a 1.5-pixel line, so the picture has more black pixels than the
+  // uniform one with the first and fewer with the second. Without a crack the scale changes
+  // nothing.
+  if (rank() != 0)
+    return;
+  const Box box{0.0, 0.0, 0.02, 0.01};
+  Lattice lattice = clippedVoronoi(randomNuclei(box, 0.001, 0.0005, 3), box);
+  completeLattice(lattice, 0.1, 2400.0, false);
+  constexpr double kOpening = 2.0e-5;
+  std::vector<double> displacement(3 * static_cast<std::size_t>(lattice.numNodes()), 0.0);
+  for (int c = 0; c < lattice.numNodes(); ++c)
+    if (lattice.nucleus[c].x > 0.01)
+      displacement[3 * static_cast<std::size_t>(c)] = kOpening;
+  std::vector<char> broken(static_cast<std::size_t>(lattice.numLinks()), 0), intact(broken);
+  double cut = 0.0, area = 0.0; // the crack's length and its facets' length times opening
+  for (int k = 0; k < lattice.numLinks(); ++k)
+    if ((lattice.nucleus[lattice.linkNode1[k]].x > 0.01) !=
+        (lattice.nucleus[lattice.linkNode2[k]].x > 0.01)) {
+      broken[k] = 1;
+      cut += lattice.facetLength[k];
+      // The facet opens by the component of the shift along the link.
+      area += lattice.facetLength[k] * kOpening * std::abs(std::cos(lattice.linkOrientation(k)));
+    }
+  ASSERT_GT(cut, 0.01);
+  const fs::path dir = scratch("crack_width");
+  auto draw = [&](const std::vector<char>& links, double crackWidthScale, const char* name) {
+    CrackPicture picture;
+    picture.lattice = &lattice;
+    picture.displacement = &displacement;
+    picture.linkBroken = &links;
+    picture.time = 1e-5;
+    picture.crackWidthScale = crackWidthScale;
+    writeCrackPicture(picture, (dir / name).string());
+    return dir / name;
+  };
+  const auto uniform = draw(broken, 0.0, "uniform.png");
+  const auto wide = draw(broken, 20.0, "wide.png");
+  const auto thin = draw(broken, 1.0, "thin.png");
+  EXPECT_NE(fileBytes(uniform), fileBytes(wide));
+  EXPECT_GT(darkPixels(wide), darkPixels(uniform));
+  EXPECT_LT(darkPixels(thin), darkPixels(uniform));
+  // The wide lines cover about their facets' length times 20 times their opening (in pixels:
+  // the frame is the block and its moved cells with 4 % margins); less, by 7.5 %, where the
+  // lines of a zigzag overlap and their anti-aliased edges are not dark.
+  const double pixelsPerMetre = 1600.0 / (1.08 * (0.02 + kOpening));
+  const double lines =
+      static_cast<double>(darkPixels(wide) - darkPixels(draw(intact, 0.0, "none.png")));
+  EXPECT_NEAR(lines, 20.0 * area * pixelsPerMetre * pixelsPerMetre,
+              0.1 * 20.0 * area * pixelsPerMetre * pixelsPerMetre);
+  EXPECT_EQ(fileBytes(draw(intact, 0.0, "intact_uniform.png")),
+            fileBytes(draw(intact, 20.0, "intact_wide.png")));
 }
 
 TEST(TrackedHistory, RowsAtTheTrackedIntervalFieldsAtTheInterval) {

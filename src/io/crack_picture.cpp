@@ -126,13 +126,24 @@ void writeCrackPicture(const CrackPicture& picture, const std::string& path) {
   }
 
   // Cracks: each broken link's facet, across the link at its midpoint, carried by the mean
-  // motion of its two cells.
+  // motion of its two cells; as wide as it opens when asked, so that the wide cracks stand out
+  // from the hairlines, or else all alike.
   cairo_set_source_rgb(cr, 0.0, 0.0, 0.0);
-  cairo_set_line_width(cr, std::max(1.0, 0.06 * scale * std::sqrt(lattice.cellArea[0])));
+  const double uniformWidth = std::max(1.0, 0.06 * scale * std::sqrt(lattice.cellArea[0]));
+  constexpr double hairline = 1.0; // pixels: a closed crack is still seen
   for (int k = 0; k < lattice.numLinks(); ++k) {
     if (!(*picture.linkBroken)[k])
       continue;
     const int a = lattice.linkNode1[k], b = lattice.linkNode2[k];
+    double lineWidth = uniformWidth;
+    if (picture.crackWidthScale > 0.0) {
+      const std::size_t da = 3 * static_cast<std::size_t>(a), db = 3 * static_cast<std::size_t>(b);
+      const double opening = facetSeparation(lattice.nucleus[a], lattice.nucleus[b], d[da],
+                                             d[da + 1], d[da + 2], d[db], d[db + 1], d[db + 2])
+                                 .opening;
+      lineWidth = std::max(hairline, picture.crackWidthScale * opening * scale);
+    }
+    cairo_set_line_width(cr, lineWidth);
     Point2 ends[2];
     sharedFacet(lattice, k, ends);
     for (int e = 0; e < 2; ++e) {

@@ -35,6 +35,12 @@ Teuchos::ParameterList outputValidParameters() {
                      nonNegative(), 0, ArrayShape::Increasing);
   declareDouble(list, "Picture Magnification", 1.0,
                 "How many times larger the pictures draw displacements and rotations", positive());
+  declareDouble(list, "Picture Crack Width Scale", 0.0,
+                "0: the pictures draw every crack as a line of one width. Above 0: each broken "
+                "facet's line is this many times as wide as the facet opens, at the picture's "
+                "scale of lengths (the true opening, not magnified), and never thinner than a "
+                "hairline of 1 pixel, so that closed cracks still show [-]",
+                nonNegative());
   Teuchos::ParameterList& history = list.sublist(
       "Force Displacement", false,
       "force_displacement.csv: time, the mean u, v, psi of the selected nodes and the sum of "
@@ -54,7 +60,8 @@ OutputSettings readOutputSettings(const Teuchos::ParameterList& list, const Latt
                           intArray(list, "Tracked Nodes"),
                           doubleArray(list, "Snapshot Times"),
                           {},
-                          list.get<double>("Picture Magnification")};
+                          list.get<double>("Picture Magnification"),
+                          list.get<double>("Picture Crack Width Scale")};
   if (settings.directory.empty())
     throw InputError(path + "/Directory: must not be empty");
   const auto points = doubleArray(list, "Tracked Points");

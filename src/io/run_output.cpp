@@ -234,6 +234,7 @@ void RunOutput::write(const StepState& state) {
         picture.linkBroken = state.linkBroken ? state.linkBroken : &intact;
         picture.time = state.time;
         picture.magnification = s.settings.pictureMagnification;
+        picture.crackWidthScale = s.settings.pictureCrackWidthScale;
         char name[64];
         std::snprintf(name, sizeof name, "cracks_%gus.png", snapshots[s.nextSnapshot] * 1e6);
         writeCrackPicture(picture, s.outputDirectory.file(name));

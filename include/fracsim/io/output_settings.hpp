@@ -20,6 +20,7 @@ struct OutputSettings {
   std::vector<double> snapshotTimes;       ///< times of crack-pattern pictures [s]
   std::vector<int> forceDisplacementNodes; ///< the region of force_displacement.csv (empty: none)
   double pictureMagnification = 1.0;       ///< displacement scale of the crack pictures
+  double pictureCrackWidthScale = 0.0;     ///< crack line width / opening in pictures (0: uniform)
 };
 
 /// The valid Output list.
