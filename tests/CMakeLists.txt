@@ -100,6 +100,7 @@ if(no_matplotlib EQUAL 0)
            COMMAND ${CMAKE_COMMAND} -DSCRIPT=${PROJECT_SOURCE_DIR}/scripts/plot-results
                    -DRUN=${CMAKE_CURRENT_BINARY_DIR}/two_ranks/np1/results/small
                    -DOUT=${CMAKE_CURRENT_BINARY_DIR}/two_ranks/comparison.png
+                   -DWORK=${CMAKE_CURRENT_BINARY_DIR}/plots
                    -P ${CMAKE_CURRENT_SOURCE_DIR}/cli_plots.cmake)
   set_tests_properties(cli_plots PROPERTIES DEPENDS cli_two_ranks)
 endif()
