@@ -424,6 +424,7 @@ TEST(CrackPictures, CrackWidthScaleDrawsCracksAsWideAsTheyOpen) {
   // wide and scale 1 as a 1.5-pixel line, so the picture has more black pixels than the
   // uniform one with the first and fewer with the second. Without a crack the scale changes
   // nothing.
+  const fs::path dir = scratch("crack_width"); // collective
   if (rank() != 0)
     return;
   const Box box{0.0, 0.0, 0.02, 0.01};
@@ -445,7 +446,6 @@ TEST(CrackPictures, CrackWidthScaleDrawsCracksAsWideAsTheyOpen) {
       area += lattice.facetLength[k] * kOpening * std::abs(std::cos(lattice.linkOrientation(k)));
     }
   ASSERT_GT(cut, 0.01);
-  const fs::path dir = scratch("crack_width");
   auto draw = [&](const std::vector<char>& links, double crackWidthScale, const char* name) {
     CrackPicture picture;
     picture.lattice = &lattice;

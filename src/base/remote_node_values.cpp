@@ -44,7 +44,7 @@ RemoteNodeValues::RemoteNodeValues(const std::vector<int>& wanted, const std::ve
   sendCounts_.assign(static_cast<std::size_t>(size), 0);
   MPI_Alltoall(receiveCounts_.data(), 1, MPI_INT, sendCounts_.data(), 1, MPI_INT, comm);
   sendOffsets_ = offsetsOf(sendCounts_);
-  sendPositions_.resize(static_cast<std::size_t>(sendOffsets_.back() + sendCounts_.back()));
+  sendPositions_.resize(std::accumulate(sendCounts_.begin(), sendCounts_.end(), std::size_t{0}));
   MPI_Alltoallv(asked.data(), receiveCounts_.data(), receiveOffsets_.data(), MPI_INT,
                 sendPositions_.data(), sendCounts_.data(), sendOffsets_.data(), MPI_INT, comm);
   // The ids asked for become positions among the owned nodes.
