@@ -4,8 +4,8 @@ add_library(fracsim_core SHARED
   app/failure.cpp
   app/simulation.cpp
   base/mpi.cpp
-  base/remote_node_values.cpp
   base/parameters.cpp
+  base/remote_node_values.cpp
   base/run_times.cpp
   base/stop_signals.cpp
   geometry/file_source.cpp
