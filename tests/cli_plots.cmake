@@ -54,31 +54,29 @@ file(WRITE "${WORK}/arc/sensors.csv"
      "1,0.5,0,-450,0,1e-5,0,1e-5\n"
      "2,0.8,0,-720,0,2e-5,0,2e-5\n")
 
-execute_process(COMMAND "${SCRIPT}" "${WORK}/beam" RESULT_VARIABLE status OUTPUT_VARIABLE out
-                ERROR_VARIABLE err)
-if(NOT status EQUAL 0 OR NOT out MATCHES "sensors.png: -load:fy against cmod:opening \\(4 rows; largest -load:fy 1500 at cmod:opening 3e-05\\)")
-  message(FATAL_ERROR "the default load-CMOD plot: exit ${status}\n${out}${err}")
-endif()
-expect_png("${WORK}/beam/sensors.png")
-execute_process(COMMAND "${SCRIPT}" "${WORK}/arc" RESULT_VARIABLE status OUTPUT_VARIABLE out
-                ERROR_VARIABLE err)
-if(NOT status EQUAL 0 OR NOT out MATCHES "-load:fy against cmod:opening \\(3 rows; largest -load:fy 720 at cmod:opening 2e-05\\)")
-  message(FATAL_ERROR "the load-CMOD plot of an arc-length run: exit ${status}\n${out}${err}")
-endif()
-expect_png("${WORK}/arc/sensors.png")
+# Fails naming `what` unless plot-results on `folder` with the further arguments succeeds,
+# prints a line matching `expected` and leaves a sensors.png there.
+function(expect_sensor_plot what expected folder)
+  file(REMOVE "${folder}/sensors.png")
+  execute_process(COMMAND "${SCRIPT}" "${folder}" ${ARGN} RESULT_VARIABLE status
+                  OUTPUT_VARIABLE out ERROR_VARIABLE err)
+  if(NOT status EQUAL 0 OR NOT out MATCHES "${expected}")
+    message(FATAL_ERROR "${what}: exit ${status}\n${out}${err}")
+  endif()
+  expect_png("${folder}/sensors.png")
+endfunction()
+expect_sensor_plot("the default load-CMOD plot"
+                   "sensors.png: -load:fy against cmod:opening \\(4 rows; largest -load:fy 1500 at cmod:opening 3e-05\\)"
+                   "${WORK}/beam")
+expect_sensor_plot("the load-CMOD plot of an arc-length run"
+                   "sensors.png: -load:fy against cmod:opening \\(3 rows; largest -load:fy 720 at cmod:opening 2e-05\\)"
+                   "${WORK}/arc")
 # Named columns are drawn as written.
-file(REMOVE "${WORK}/beam/sensors.png")
-execute_process(COMMAND "${SCRIPT}" "${WORK}/beam" --x cmod:opening --y support:fy
-                RESULT_VARIABLE status OUTPUT_VARIABLE out ERROR_VARIABLE err)
-if(NOT status EQUAL 0 OR NOT out MATCHES "support:fy against cmod:opening \\(4 rows; largest support:fy 1500 at cmod:opening 3e-05\\)")
-  message(FATAL_ERROR "plot-results --x --y: exit ${status}\n${out}${err}")
-endif()
-expect_png("${WORK}/beam/sensors.png")
-execute_process(COMMAND "${SCRIPT}" "${WORK}/arc" --x cmod:opening --y load_factor
-                RESULT_VARIABLE status OUTPUT_VARIABLE out ERROR_VARIABLE err)
-if(NOT status EQUAL 0 OR NOT out MATCHES "largest load_factor 0.8 at cmod:opening 2e-05")
-  message(FATAL_ERROR "plot-results --y load_factor: exit ${status}\n${out}${err}")
-endif()
+expect_sensor_plot("plot-results --x --y"
+                   "support:fy against cmod:opening \\(4 rows; largest support:fy 1500 at cmod:opening 3e-05\\)"
+                   "${WORK}/beam" --x cmod:opening --y support:fy)
+expect_sensor_plot("plot-results --y load_factor" "largest load_factor 0.8 at cmod:opening 2e-05"
+                   "${WORK}/arc" --x cmod:opening --y load_factor)
 # An unknown column is named, with the columns there are; a folder without sensors.csv is named.
 execute_process(COMMAND "${SCRIPT}" "${WORK}/beam" --x cmod:opening --y supprt:fy
                 RESULT_VARIABLE status OUTPUT_VARIABLE out ERROR_VARIABLE err)
