@@ -5,6 +5,7 @@ add_library(fracsim_core SHARED
   app/simulation.cpp
   base/mpi.cpp
   base/parameters.cpp
+  base/remote_node_values.cpp
   base/run_times.cpp
   base/stop_signals.cpp
   geometry/cell_lookup.cpp

@@ -28,6 +28,8 @@ fracsim_unit_test(rigid_motion_test rigid_motion_test.cpp)
 fracsim_unit_test(lattice_file_test lattice_file_test.cpp)
 fracsim_unit_test(input_test input_test.cpp)
 fracsim_unit_test(output_test output_test.cpp MPI)
+# output_test reads the crack pictures back to count their pixels.
+target_link_libraries(output_test PRIVATE PkgConfig::CAIRO)
 fracsim_unit_test(elastica_test elastica_test.cpp MPI)
 fracsim_unit_test(static_deck_test static_deck_test.cpp MPI)
 fracsim_unit_test(dynamics_test dynamics_test.cpp)
@@ -101,6 +103,7 @@ if(no_matplotlib EQUAL 0)
            COMMAND ${CMAKE_COMMAND} -DSCRIPT=${PROJECT_SOURCE_DIR}/scripts/plot-results
                    -DRUN=${CMAKE_CURRENT_BINARY_DIR}/two_ranks/np1/results/small
                    -DOUT=${CMAKE_CURRENT_BINARY_DIR}/two_ranks/comparison.png
+                   -DWORK=${CMAKE_CURRENT_BINARY_DIR}/plots
                    -P ${CMAKE_CURRENT_SOURCE_DIR}/cli_plots.cmake)
   set_tests_properties(cli_plots PROPERTIES DEPENDS cli_two_ranks)
 endif()
