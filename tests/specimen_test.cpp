@@ -6,11 +6,16 @@
 #include "fracsim/base/parameters.hpp"
 #include "fracsim/geometry/geometry_source.hpp"
 #include "fracsim/geometry/material_region.hpp"
+#include "fracsim/model/input_deck.hpp"
+#include "test_support.hpp"
 
 #include <gtest/gtest.h>
 
 #include <algorithm>
 #include <cmath>
+#include <filesystem>
+#include <fstream>
+#include <sstream>
 #include <string>
 #include <vector>
 
@@ -274,4 +279,72 @@ TEST(Specimen, ManySeedsShapesAndLloydIterationsFitTheMaterial) {
     SCOPED_TRACE("seed " + std::to_string(seed));
     expectFitsMaterial(build(geometry), material);
   }
+}
+
+namespace {
+
+/// The shipped deck `name` of inputs/, run to `finalTime` [s] in a scratch folder; the
+/// reference midpoints of the links that broke, earliest first.
+std::vector<Point2> firstBreaks(const std::string& name, const std::string& finalTime) {
+  std::ifstream in(std::string(FRACSIM_SOURCE_DIR) + "/inputs/" + name + ".xml");
+  std::stringstream text;
+  text << in.rdbuf();
+  std::string deck = text.str();
+  const std::string from = deck.substr(deck.find("<Parameter name=\"Final Time\""));
+  deck.replace(deck.find(from.substr(0, from.find("/>") + 2)), from.find("/>") + 2,
+               "<Parameter name=\"Final Time\" type=\"double\" value=\"" + finalTime + "\"/>");
+  const auto dir = fracsim::testing::scratch("Specimen", name);
+  EXPECT_EQ(fracsim::testing::runDeckChecked(dir, deck), 0);
+  const auto folder = dir / "results" / name;
+  const auto links = fracsim::testing::readCsv(folder / "links.csv"); // i,j,broken,break_time
+  EXPECT_TRUE(std::filesystem::exists(folder / "sensors.csv"));
+  // The nuclei come from the deck's own lattice, built again.
+  Teuchos::ParameterList geometry = fracsim::readDeckText(deck, "deck")->sublist("Geometry");
+  fillDefaults(geometry, geometryValidParameters());
+  const Lattice lattice = build(geometry);
+  std::vector<std::pair<double, Point2>> broken;
+  for (const auto& row : links)
+    if (row[2] != 0.0) {
+      const Point2& a = lattice.nucleus[static_cast<int>(row[0])];
+      const Point2& b = lattice.nucleus[static_cast<int>(row[1])];
+      broken.push_back({row[3], {0.5 * (a.x + b.x), 0.5 * (a.y + b.y)}});
+    }
+  std::stable_sort(broken.begin(), broken.end(),
+                   [](const auto& x, const auto& y) { return x.first < y.first; });
+  std::vector<Point2> where;
+  for (const auto& entry : broken)
+    where.push_back(entry.second);
+  return where;
+}
+
+} // namespace
+
+TEST(SpecimenDecks, NotchedBeamCracksFirstAtTheNotchTip) {
+  // Past the first breaks (0.57 ms) but before the crack has run far: the first five broken
+  // links lie within two cells of the notch's tip (0.22, 0.05).
+  const auto breaks = firstBreaks("notched_beam", "7.0e-4");
+  ASSERT_GE(breaks.size(), 5u);
+  for (std::size_t k = 0; k < 5; ++k)
+    EXPECT_LT(std::hypot(breaks[k].x - 0.22, breaks[k].y - 0.05), 0.01)
+        << "break " << k << " at (" << breaks[k].x << ", " << breaks[k].y << ")";
+}
+
+TEST(SpecimenDecks, DoubleEdgeNotchedPlateCracksFirstAtANotchTip) {
+  // The first links to break are at the notches' tips (0.025, 0.1) and (0.175, 0.1), but for
+  // a weak link or two in the bulk (the thresholds scatter by 20 %): the very first within two
+  // cells of a tip, and 9 of the first 10 within five cells, along the crack growing from it
+  // (a twentieth of the plate's area lies that close to a tip).
+  const auto breaks = firstBreaks("den_plate", "5.5e-4");
+  ASSERT_GE(breaks.size(), 10u);
+  int atTips = 0;
+  for (std::size_t k = 0; k < 10; ++k) {
+    const double left = std::hypot(breaks[k].x - 0.025, breaks[k].y - 0.1);
+    const double right = std::hypot(breaks[k].x - 0.175, breaks[k].y - 0.1);
+    const bool atTip = std::min(left, right) < 0.02;
+    atTips += atTip ? 1 : 0;
+    if (k == 0)
+      EXPECT_LT(std::min(left, right), 0.008)
+          << "the first break at (" << breaks[k].x << ", " << breaks[k].y << ")";
+  }
+  EXPECT_GE(atTips, 9);
 }
