@@ -49,6 +49,13 @@ Point2 polygonCentroid(const Point2* vertices, int count) {
   return {cx / (3.0 * twiceArea), cy / (3.0 * twiceArea)};
 }
 
+void releaseSpareCapacity(Lattice& lattice) {
+  lattice.polygonVertex.shrink_to_fit();
+  lattice.linkNode1.shrink_to_fit();
+  lattice.linkNode2.shrink_to_fit();
+  lattice.facetLength.shrink_to_fit();
+}
+
 void completeLattice(Lattice& lattice, double thickness, double density, bool keepMasses) {
   lattice.thickness = thickness;
   if (keepMasses)

@@ -521,10 +521,7 @@ Lattice clipCellsToMaterial(std::vector<Point2> nuclei,
     lattice.facetLength.push_back(h);
   }
   lattice.nucleus = std::move(nuclei);
-  lattice.polygonVertex.shrink_to_fit();
-  lattice.linkNode1.shrink_to_fit();
-  lattice.linkNode2.shrink_to_fit();
-  lattice.facetLength.shrink_to_fit();
+  releaseSpareCapacity(lattice);
   return lattice;
 }
 

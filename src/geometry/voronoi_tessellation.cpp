@@ -201,11 +201,7 @@ Lattice clippedVoronoi(std::vector<Point2> nuclei, const Box& domain) {
     }
   }
   lattice.nucleus = std::move(nuclei);
-  // The lattice lives as long as the run: no room left over from growing its arrays.
-  lattice.polygonVertex.shrink_to_fit();
-  lattice.linkNode1.shrink_to_fit();
-  lattice.linkNode2.shrink_to_fit();
-  lattice.facetLength.shrink_to_fit();
+  releaseSpareCapacity(lattice);
   return lattice;
 }
 

@@ -89,6 +89,10 @@ struct Lattice {
 /// geometry keeps the masses it was given: pass keepMasses = true.
 void completeLattice(Lattice& lattice, double thickness, double density, bool keepMasses);
 
+/// Frees the room the arrays that grow by edge and by link kept while the lattice was built:
+/// the lattice lives as long as the run.
+void releaseSpareCapacity(Lattice& lattice);
+
 /// Polygon area (counter-clockwise positive) in m^2.
 double polygonArea(const Point2* vertices, int count);
 
