@@ -170,8 +170,8 @@ void SensorsRow(benchmark::State& state) {
   step.linkBroken = &broken;
   step.reactionRows = &rows;
   step.reaction = reaction.data();
-  SensorHistory history((scratchFolder() / "sensors.csv").string(), sensors, lattice, position,
-                        MPI_COMM_WORLD);
+  SensorHistory history((scratchFolder() / "sensors.csv").string(), sensors, false, lattice,
+                        position, MPI_COMM_WORLD);
   for (auto _ : state) {
     history.write(step);
     MPI_Barrier(MPI_COMM_WORLD);

@@ -52,6 +52,7 @@ add_library(fracsim_core SHARED
   time/energy_decaying.cpp
   time/fracture_state.cpp
   time/hht_alpha.cpp
+  time/load_control.cpp
   time/newmark.cpp
   time/newmark_family.cpp
   time/static_stepper.cpp
@@ -62,7 +63,8 @@ target_include_directories(fracsim_core PUBLIC ${PROJECT_SOURCE_DIR}/include)
 target_link_libraries(fracsim_core
   PUBLIC fracsim_trilinos_headers trilinos_teuchosparameterlist trilinos_teuchoscore
          trilinos_tpetra trilinos_kokkoscore MPI::MPI_CXX
-  PRIVATE trilinos_nox trilinos_stratimikos trilinos_stratimikosbelos trilinos_stratimikosamesos2
+  PRIVATE trilinos_nox trilinos_loca trilinos_locathyra trilinos_stratimikos
+          trilinos_stratimikosbelos trilinos_stratimikosamesos2
           trilinos_ifpack2-adapters trilinos_muelu-adapters trilinos_thyratpetra
   PRIVATE fracsim_warnings HDF5::HDF5 PkgConfig::CAIRO)
 # CGAL stays in the tessellation unit: it alone is compiled with CGAL's usage requirements, whose

@@ -170,7 +170,7 @@ TEST(SensorSettings, EachBadSensorIsRefusedNamingItsParameter) {
   list.sublist("cracks").set("Type", "Cracks");
   const auto sensors = readSensorSettings(list, lattice, conditions, "Sensors");
   ASSERT_EQ(sensors.size(), 2u);
-  EXPECT_EQ(SensorHistory::header(sensors),
+  EXPECT_EQ(SensorHistory::header(sensors, false),
             "time,held:fx,held:fy,held:m,cracks:broken,cracks:length,cracks:max_opening");
   EXPECT_EQ(sensors[0].nodes, (std::vector<int>{0, 1}));
 }

@@ -60,11 +60,14 @@ struct RunOutput::Impl {
       ++degree[l.linkNode2[k]];
     }
     if (!o.forceDisplacementNodes.empty())
-      forceDisplacement = std::make_unique<CsvFile>(directory.file("force_displacement.csv"),
-                                                    "time,u,v,psi,fx,fy,moment", r == 0);
+      forceDisplacement =
+          std::make_unique<CsvFile>(directory.file("force_displacement.csv"),
+                                    o.loadFactorColumn ? "time,load_factor,u,v,psi,fx,fy,moment"
+                                                       : "time,u,v,psi,fx,fy,moment",
+                                    r == 0);
     if (!o.sensors.empty())
-      sensors = std::make_unique<SensorHistory>(directory.file("sensors.csv"), o.sensors, l,
-                                                ownedPosition, c);
+      sensors = std::make_unique<SensorHistory>(directory.file("sensors.csv"), o.sensors,
+                                                o.loadFactorColumn, l, ownedPosition, c);
   }
 
   /// Sums per-node values of `source` (3 per owned node) over `nodes` across the ranks; with
@@ -257,8 +260,12 @@ void RunOutput::write(const StepState& state) {
     const auto displacement = s.collect(state.displacement, nodes, false);
     const auto force = s.collect(state.internalForce, nodes, false);
     const double count = static_cast<double>(nodes.size());
-    s.forceDisplacement->row({state.time, displacement[0] / count, displacement[1] / count,
-                              displacement[2] / count, force[0], force[1], force[2]});
+    std::vector<double> row{state.time};
+    if (s.settings.loadFactorColumn)
+      row.push_back(state.loadFactor);
+    row.insert(row.end(), {displacement[0] / count, displacement[1] / count,
+                           displacement[2] / count, force[0], force[1], force[2]});
+    s.forceDisplacement->row(row);
   }
 }
 

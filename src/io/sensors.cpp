@@ -58,6 +58,7 @@ struct SensorHistory::Impl {
   MPI_Comm comm;
   int rank = 0;
   CsvFile file;
+  bool loadFactorColumn = false; ///< whether a load_factor column follows time
   /// Per sensor, the owned rows (3 per owned node: u v psi) of a Reaction's nodes and dofs.
   std::vector<std::vector<int>> reactionRows;
   /// Per sensor, where its first gathered value sits in the buffer (3 per Reaction, 3 per
@@ -68,10 +69,11 @@ struct SensorHistory::Impl {
   std::vector<int> broken;     ///< the broken links of the step, ascending
   std::vector<double> buffer;  ///< what the ranks sum into rank 0
 
-  Impl(const std::string& path, const std::vector<SensorSettings>& s, const Lattice& l,
+  Impl(const std::string& path, const std::vector<SensorSettings>& s, bool factor, const Lattice& l,
        const std::vector<int>& positions, MPI_Comm c, int r)
       : sensors(s), lattice(l), ownedPosition(positions), comm(c), rank(r),
-        file(path, SensorHistory::header(s), r == 0), reactionRows(s.size()) {
+        file(path, SensorHistory::header(s, factor), r == 0), loadFactorColumn(factor),
+        reactionRows(s.size()) {
     for (std::size_t k = 0; k < sensors.size(); ++k) {
       const SensorSettings& sensor = sensors[k];
       offset.push_back(fixedValues);
@@ -135,17 +137,19 @@ struct SensorHistory::Impl {
 };
 
 SensorHistory::SensorHistory(const std::string& path, const std::vector<SensorSettings>& sensors,
-                             const Lattice& lattice, const std::vector<int>& ownedPosition,
-                             MPI_Comm comm) {
+                             bool loadFactorColumn, const Lattice& lattice,
+                             const std::vector<int>& ownedPosition, MPI_Comm comm) {
   int rank = 0;
   MPI_Comm_rank(comm, &rank);
-  impl_ = std::make_unique<Impl>(path, sensors, lattice, ownedPosition, comm, rank);
+  impl_ =
+      std::make_unique<Impl>(path, sensors, loadFactorColumn, lattice, ownedPosition, comm, rank);
 }
 
 SensorHistory::~SensorHistory() = default;
 
-std::string SensorHistory::header(const std::vector<SensorSettings>& sensors) {
-  std::string line = "time";
+std::string SensorHistory::header(const std::vector<SensorSettings>& sensors,
+                                  bool loadFactorColumn) {
+  std::string line = loadFactorColumn ? "time,load_factor" : "time";
   for (const auto& column : sensorColumns(sensors))
     line += "," + column;
   return line;
@@ -197,7 +201,9 @@ void SensorHistory::write(const StepState& state) {
   if (s.rank != 0)
     return;
   std::vector<double> row{state.time};
-  row.reserve(1 + 3 * s.sensors.size());
+  row.reserve(2 + 3 * s.sensors.size());
+  if (s.loadFactorColumn)
+    row.push_back(state.loadFactor);
   for (std::size_t k = 0; k < s.sensors.size(); ++k) {
     const SensorSettings& sensor = s.sensors[k];
     const std::size_t at = s.offset[k];
@@ -232,10 +238,11 @@ void SensorHistory::continueFrom(const std::string& previous, double until, doub
   // Every rank reads the header, so that every rank refuses a mismatch together.
   std::ifstream in(previous);
   std::string line;
-  if (!in || !std::getline(in, line) || line != header(s.sensors))
+  if (!in || !std::getline(in, line) || line != header(s.sensors, s.loadFactorColumn))
     throw InputError("--restart: the run continued wrote no sensors.csv with the columns of this "
                      "deck's Output/Sensors (" +
-                     header(s.sensors) + "); a restart keeps the sensors of the run it continues");
+                     header(s.sensors, s.loadFactorColumn) +
+                     "); a restart keeps the sensors of the run it continues");
   s.file.copyRows(previous, until, period);
 }
 

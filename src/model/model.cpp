@@ -22,6 +22,7 @@ Model setUpModel(Teuchos::ParameterList deck, const std::string& deckDirectory) 
   model.output.sensors =
       readSensorSettings(deck.sublist("Output").sublist("Sensors"), model.lattice, model.conditions,
                          kDeckRoot + "/Output/Sensors");
+  model.output.loadFactorColumn = model.stepper->traits().findsLoadFactor;
   model.deck = deck; // a copy: Teuchos::ParameterList has no move assignment
   model.deck.setName(kDeckRoot);
   return model;

@@ -8,6 +8,12 @@
 #include "fracsim/base/run_times.hpp"
 #include "fracsim/geometry/dof_numbering.hpp"
 
+#include <LOCA.H>
+#include <LOCA_MultiContinuation_ConstrainedGroup.H>
+#include <LOCA_MultiContinuation_ConstraintInterfaceMVDX.H>
+#include <LOCA_MultiContinuation_ExtendedVector.H>
+#include <LOCA_Parameter_SublistParser.H>
+#include <LOCA_Thyra.H>
 #include <NOX_Observer.hpp>
 #include <NOX_Solver_Factory.H>
 #include <NOX_Solver_Generic.H>
@@ -17,9 +23,12 @@
 #include <NOX_StatusTest_MaxIters.H>
 #include <NOX_StatusTest_NormF.H>
 #include <NOX_Thyra.H>
+#include <NOX_Thyra_MultiVector.H>
 #include <Stratimikos_DefaultLinearSolverBuilder.hpp>
 #include <Stratimikos_MueLuHelpers.hpp>
 #include <Teuchos_AbstractFactoryStd.hpp>
+#include <Thyra_DefaultSpmdVectorSpace.hpp>
+#include <Thyra_DetachedVectorView.hpp>
 #include <Thyra_Ifpack2PreconditionerFactory.hpp>
 #include <Thyra_LinearOpWithSolveFactoryHelpers.hpp>
 #include <Thyra_StateFuncModelEvaluatorBase.hpp>
@@ -43,13 +52,18 @@ public:
                         Teuchos::RCP<const Thyra::LinearOpWithSolveFactoryBase<double>> factory)
       : system_(system), factory_(std::move(factory)),
         space_(Thyra::createVectorSpace<double>(system.ownedMap())),
-        scratch_(Teuchos::rcp(new Vector(system.ownedMap()))) {
+        loadFactorSpace_(Thyra::locallyReplicatedDefaultSpmdVectorSpace<double>(
+            Thyra::convertTpetraToThyraComm(system.comm()), 1)),
+        scratch_(Teuchos::rcp(new Vector(system.ownedMap()))),
+        placed_(Teuchos::rcp(new Vector(system.ownedMap()))) {
     Thyra::ModelEvaluatorBase::InArgsSetup<double> in;
     in.setModelEvalDescription("fracsim lattice step");
     in.setSupports(Thyra::ModelEvaluatorBase::IN_ARG_x);
+    in.set_Np(1); // the load factor of a controlled static problem
     prototypeInArgs_ = in;
     Thyra::ModelEvaluatorBase::OutArgsSetup<double> out;
     out.setModelEvalDescription("fracsim lattice step");
+    out.set_Np_Ng(1, 0);
     out.setSupports(Thyra::ModelEvaluatorBase::OUT_ARG_f);
     out.setSupports(Thyra::ModelEvaluatorBase::OUT_ARG_W_op);
     prototypeOutArgs_ = out;
@@ -60,9 +74,28 @@ public:
   void bind(NonlinearProblem* problem, const Vector* prescribed,
             const Teuchos::RCP<Thyra::VectorBase<double>>& guess) {
     problem_ = problem;
+    scaled_ = nullptr;
     prescribed_ = prescribed;
     nominal_ = prototypeInArgs_;
     nominal_.set_x(guess);
+  }
+
+  /// Binds a problem whose loads and prescribed values (lambda times `pattern`) scale with the
+  /// load factor lambda, the model's parameter 0, starting at `lambda`.
+  void bindScaled(ScaledProblem* problem, const Vector* pattern,
+                  const Teuchos::RCP<Thyra::VectorBase<double>>& guess, double lambda) {
+    bind(problem, pattern, guess);
+    scaled_ = problem;
+    const auto p = Thyra::createMember(loadFactorSpace_);
+    Thyra::set_ele(0, lambda, p.ptr());
+    nominal_.set_p(0, p);
+  }
+
+  Teuchos::RCP<const Thyra::VectorSpaceBase<double>> get_p_space(int /*l*/) const override {
+    return loadFactorSpace_;
+  }
+  Teuchos::RCP<const Teuchos::Array<std::string>> get_p_names(int /*l*/) const override {
+    return Teuchos::rcp(new Teuchos::Array<std::string>(1, "load factor"));
   }
 
   void setConstrainedRows(std::vector<int> rows) { constrainedRows_ = std::move(rows); }
@@ -99,11 +132,30 @@ private:
       jacobian = dynamic_cast<CrsMatrix*>(op.get());
       TEUCHOS_TEST_FOR_EXCEPTION(jacobian == nullptr, std::logic_error, "W is not a CrsMatrix");
     }
-    problem_->evaluate(*x, *f, jacobian);
+    double lambda = 1.0;
+    if (scaled_ != nullptr) {
+      const auto p = inArgs.get_p(0) != Teuchos::null ? inArgs.get_p(0) : nominal_.get_p(0);
+      lambda = Thyra::get_ele(*p, 0);
+      scaled_->setLoadFactor(lambda);
+      // The lattice feels its prescribed dofs at lambda times the pattern whatever x holds
+      // there: the free rows then depend on lambda through them, which the bordered solve
+      // needs, since the Jacobian has no columns at prescribed dofs.
+      placed_->update(1.0, *x, 0.0);
+      const auto placed = placed_->getLocalViewHost(Tpetra::Access::ReadWrite);
+      const auto pattern = prescribed_->getLocalViewHost(Tpetra::Access::ReadOnly);
+      for (int row : constrainedRows_)
+        placed(row, 0) = lambda * pattern(row, 0);
+    }
+    problem_->evaluate(scaled_ != nullptr ? *placed_ : *x, *f, jacobian);
     const double scale = system_.typicalStiffness();
     const auto fv = f->getLocalViewHost(Tpetra::Access::ReadWrite);
     const auto xv = x->getLocalViewHost(Tpetra::Access::ReadOnly);
     const auto pv = prescribed_->getLocalViewHost(Tpetra::Access::ReadOnly);
+    if (scaled_ != nullptr) {
+      for (int row : constrainedRows_)
+        fv(row, 0) = scale * (xv(row, 0) - lambda * pv(row, 0));
+      return;
+    }
     for (int row : constrainedRows_)
       fv(row, 0) = scale * (xv(row, 0) - pv(row, 0));
   }
@@ -111,10 +163,13 @@ private:
   const LinkSystem& system_;
   Teuchos::RCP<const Thyra::LinearOpWithSolveFactoryBase<double>> factory_;
   Teuchos::RCP<const Thyra::VectorSpaceBase<double>> space_;
+  Teuchos::RCP<const Thyra::VectorSpaceBase<double>> loadFactorSpace_;
   Teuchos::RCP<Vector> scratch_;
+  Teuchos::RCP<Vector> placed_; ///< x with the prescribed dofs at lambda times the pattern
   Thyra::ModelEvaluatorBase::InArgs<double> prototypeInArgs_, nominal_;
   Thyra::ModelEvaluatorBase::OutArgs<double> prototypeOutArgs_;
   NonlinearProblem* problem_ = nullptr;
+  ScaledProblem* scaled_ = nullptr;
   const Vector* prescribed_ = nullptr;
   std::vector<int> constrainedRows_;
 };
@@ -170,6 +225,93 @@ public:
 
 private:
   SolveReport& report_;
+};
+
+/// A ControlEquation as LOCA's constraint on the load factor (parameter 0): g, dg/dx as a
+/// one-column multivector on the owned dofs, dg/dlambda.
+class ControlConstraint : public LOCA::MultiContinuation::ConstraintInterfaceMVDX {
+public:
+  ControlConstraint(ControlEquation& control, const Teuchos::RCP<const Map>& map,
+                    const Teuchos::RCP<const Thyra::VectorSpaceBase<double>>& space)
+      : control_(control), map_(map), space_(space), x_(Teuchos::rcp(new Vector(map))),
+        values_(1, 1), derivative_(Thyra::createMembers(space, 1)),
+        noxDerivative_(Teuchos::rcp(new NOX::Thyra::MultiVector(derivative_))) {}
+
+  void copy(const ConstraintInterface& source) override {
+    const auto& other = dynamic_cast<const ControlConstraint&>(source);
+    x_->update(1.0, *other.x_, 0.0);
+    lambda_ = other.lambda_;
+    values_.assign(other.values_);
+    validValue_ = other.validValue_;
+    validDerivative_ = false;
+  }
+  Teuchos::RCP<ConstraintInterface> clone(NOX::CopyType /*type*/) const override {
+    auto copy = Teuchos::rcp(new ControlConstraint(control_, map_, space_));
+    copy->copy(*this);
+    return copy;
+  }
+  int numConstraints() const override { return 1; }
+  void setX(const NOX::Abstract::Vector& x) override {
+    const auto& thyra = dynamic_cast<const NOX::Thyra::Vector&>(x).getThyraVector();
+    x_->update(1.0, *Extraction::getConstTpetraVector(Teuchos::rcpFromRef(thyra)), 0.0);
+    validValue_ = validDerivative_ = false;
+  }
+  void setParam(int paramID, double value) override {
+    if (paramID == 0) {
+      lambda_ = value;
+      validValue_ = validDerivative_ = false;
+    }
+  }
+  void setParams(const std::vector<int>& paramIDs,
+                 const NOX::Abstract::MultiVector::DenseMatrix& values) override {
+    for (std::size_t i = 0; i < paramIDs.size(); ++i)
+      setParam(paramIDs[i], values(static_cast<int>(i), 0));
+  }
+  NOX::Abstract::Group::ReturnType computeConstraints() override {
+    if (!validValue_)
+      values_(0, 0) = control_.value(*x_, lambda_);
+    validValue_ = true;
+    return NOX::Abstract::Group::Ok;
+  }
+  NOX::Abstract::Group::ReturnType computeDX() override {
+    if (!validDerivative_) {
+      Vector gradient(map_);
+      control_.gradient(*x_, lambda_, gradient);
+      Extraction::getTpetraMultiVector(derivative_)
+          ->getVectorNonConst(0)
+          ->update(1.0, gradient, 0.0);
+    }
+    validDerivative_ = true;
+    return NOX::Abstract::Group::Ok;
+  }
+  NOX::Abstract::Group::ReturnType computeDP(const std::vector<int>& paramIDs,
+                                             NOX::Abstract::MultiVector::DenseMatrix& dgdp,
+                                             bool isValidG) override {
+    if (!isValidG) {
+      computeConstraints();
+      dgdp(0, 0) = values_(0, 0);
+    }
+    for (std::size_t i = 0; i < paramIDs.size(); ++i)
+      dgdp(0, static_cast<int>(i) + 1) =
+          paramIDs[i] == 0 ? control_.lambdaDerivative(*x_, lambda_) : 0.0;
+    return NOX::Abstract::Group::Ok;
+  }
+  bool isConstraints() const override { return validValue_; }
+  bool isDX() const override { return validDerivative_; }
+  const NOX::Abstract::MultiVector::DenseMatrix& getConstraints() const override { return values_; }
+  const NOX::Abstract::MultiVector* getDX() const override { return noxDerivative_.get(); }
+  bool isDXZero() const override { return false; }
+
+private:
+  ControlEquation& control_;
+  Teuchos::RCP<const Map> map_;
+  Teuchos::RCP<const Thyra::VectorSpaceBase<double>> space_;
+  Teuchos::RCP<Vector> x_;
+  double lambda_ = 0.0;
+  NOX::Abstract::MultiVector::DenseMatrix values_;
+  Teuchos::RCP<Thyra::MultiVectorBase<double>> derivative_;
+  Teuchos::RCP<NOX::Thyra::MultiVector> noxDerivative_;
+  bool validValue_ = false, validDerivative_ = false;
 };
 
 /// GMRES to the relative residual NOX asks for (1e-9), restarted after 200 vectors.
@@ -231,6 +373,58 @@ struct NonlinearSolver::Impl {
   const CrsGraph* groupGraph = nullptr;
 
   explicit Impl(LinkSystem& s) : system(s) {}
+
+  /// The convergence tests of a solve on `group`: the deck's "Status Tests", or fracsim's
+  /// (relative or absolute residual, relative update, finite values, iteration limit).
+  Teuchos::RCP<NOX::StatusTest::Generic> statusTestsFor(const NOX::Abstract::Group& group) const {
+    if (userStatusTests) {
+      Teuchos::ParameterList printing = noxParameters.sublist("Printing");
+      NOX::Utils utils(printing);
+      Teuchos::ParameterList tests = statusTests;
+      return NOX::StatusTest::buildStatusTests(tests, utils);
+    }
+    auto converged = Teuchos::rcp(new NOX::StatusTest::Combo(NOX::StatusTest::Combo::OR));
+    converged->addStatusTest(Teuchos::rcp(
+        new NOX::StatusTest::NormF(const_cast<NOX::Abstract::Group&>(group),
+                                   settings.relativeTolerance, NOX::StatusTest::NormF::Unscaled)));
+    converged->addStatusTest(Teuchos::rcp(
+        new NOX::StatusTest::NormF(settings.absoluteTolerance, NOX::StatusTest::NormF::Unscaled)));
+    converged->addStatusTest(Teuchos::rcp(new RelativeUpdate(settings.updateTolerance)));
+    auto all = Teuchos::rcp(new NOX::StatusTest::Combo(NOX::StatusTest::Combo::OR));
+    all->addStatusTest(Teuchos::rcp(new NOX::StatusTest::FiniteValue));
+    all->addStatusTest(converged);
+    all->addStatusTest(Teuchos::rcp(new NOX::StatusTest::MaxIters(settings.maxIterations)));
+    return all;
+  }
+
+  /// Newton through NOX on `group`, recording into `report`; the solver, for its solution.
+  Teuchos::RCP<NOX::Solver::Generic> runNewton(const Teuchos::RCP<NOX::Abstract::Group>& group,
+                                               SolveReport& report) {
+    auto parameters = Teuchos::rcp(new Teuchos::ParameterList(noxParameters));
+    parameters->sublist("Solver Options")
+        .set<Teuchos::RCP<NOX::Observer>>("Observer", Teuchos::rcp(new ConvergenceHistory(report)));
+    auto solver = NOX::Solver::buildSolver(group, statusTestsFor(*group), parameters);
+    NOX::StatusTest::StatusType status = NOX::StatusTest::Unconverged;
+    try {
+      status = solver->solve();
+    } catch (const std::exception& e) {
+      // A linear solver that fails on one rank (a singular block: a piece of the lattice that
+      // broke free) leaves the others inside a collective call: take them down with the reason.
+      const auto& comm = *system.comm();
+      if (comm.getSize() > 1) {
+        std::cerr << "fracsim: rank " << comm.getRank() << ": the Newton solve failed: " << e.what()
+                  << "\n"
+                  << std::flush;
+        MPI_Abort(MPI_COMM_WORLD, 4);
+      }
+      throw SolutionError(std::string("the Newton solve failed (a part of the lattice free to "
+                                      "move as a rigid body?): ") +
+                          e.what());
+    }
+    report.converged = status == NOX::StatusTest::Converged;
+    report.iterations = solver->getNumIterations();
+    return solver;
+  }
 };
 
 NonlinearSolver::NonlinearSolver(LinkSystem& system, const Teuchos::ParameterList& nonlinear,
@@ -324,51 +518,69 @@ SolveReport NonlinearSolver::solveOnce(NonlinearProblem& problem, Vector& x,
   }
   const auto& group = s.group;
 
-  Teuchos::RCP<NOX::StatusTest::Generic> tests;
-  if (s.userStatusTests) {
-    NOX::Utils utils(s.noxParameters.sublist("Printing"));
-    tests = NOX::StatusTest::buildStatusTests(s.statusTests, utils);
-  } else {
-    auto converged = Teuchos::rcp(new NOX::StatusTest::Combo(NOX::StatusTest::Combo::OR));
-    converged->addStatusTest(Teuchos::rcp(new NOX::StatusTest::NormF(
-        *group, s.settings.relativeTolerance, NOX::StatusTest::NormF::Unscaled)));
-    converged->addStatusTest(Teuchos::rcp(new NOX::StatusTest::NormF(
-        s.settings.absoluteTolerance, NOX::StatusTest::NormF::Unscaled)));
-    converged->addStatusTest(Teuchos::rcp(new RelativeUpdate(s.settings.updateTolerance)));
-    auto all = Teuchos::rcp(new NOX::StatusTest::Combo(NOX::StatusTest::Combo::OR));
-    all->addStatusTest(Teuchos::rcp(new NOX::StatusTest::FiniteValue));
-    all->addStatusTest(converged);
-    all->addStatusTest(Teuchos::rcp(new NOX::StatusTest::MaxIters(s.settings.maxIterations)));
-    tests = all;
-  }
   SolveReport report;
-  auto parameters = Teuchos::rcp(new Teuchos::ParameterList(s.noxParameters));
-  parameters->sublist("Solver Options")
-      .set<Teuchos::RCP<NOX::Observer>>("Observer", Teuchos::rcp(new ConvergenceHistory(report)));
-  auto solver = NOX::Solver::buildSolver(group, tests, parameters);
-  NOX::StatusTest::StatusType status = NOX::StatusTest::Unconverged;
-  try {
-    status = solver->solve();
-  } catch (const std::exception& e) {
-    // A linear solver that fails on one rank (a singular block: a piece of the lattice that
-    // broke free) leaves the others inside a collective call: take them down with the reason.
-    const auto& comm = *impl_->system.comm();
-    if (comm.getSize() > 1) {
-      std::cerr << "fracsim: rank " << comm.getRank() << ": the Newton solve failed: " << e.what()
-                << "\n"
-                << std::flush;
-      MPI_Abort(MPI_COMM_WORLD, 4);
-    }
-    throw SolutionError(std::string("the Newton solve failed (a part of the lattice free to "
-                                    "move as a rigid body?): ") +
-                        e.what());
-  }
-
+  const auto solver = impl_->runNewton(group, report);
   const auto& solution = dynamic_cast<const NOX::Thyra::Vector&>(solver->getSolutionGroup().getX());
   const auto result = Extraction::getConstTpetraVector(solution.getThyraRCPVector());
   x.update(1.0, *result, 0.0);
-  report.converged = status == NOX::StatusTest::Converged;
-  report.iterations = solver->getNumIterations();
+  return report;
+}
+
+SolveReport NonlinearSolver::solveControlled(ScaledProblem& problem, ControlEquation& control,
+                                             Vector& x, double& lambda, const Vector& pattern) {
+  TimedScope timed(impl_->system.runTimes(), RunTimes::Solve);
+  Vector guess(x, Teuchos::Copy);
+  const double lambdaGuess = lambda;
+  SolveReport report = solveControlledOnce(problem, control, x, lambda, pattern);
+  for (int round = 0; round < 5 && impl_->system.addContactCouplings(); ++round) {
+    if (report.converged)
+      break;
+    x.update(1.0, guess, 0.0);
+    lambda = lambdaGuess;
+    report = solveControlledOnce(problem, control, x, lambda, pattern);
+  }
+  return report;
+}
+
+SolveReport NonlinearSolver::solveControlledOnce(ScaledProblem& problem, ControlEquation& control,
+                                                 Vector& x, double& lambda, const Vector& pattern) {
+  Impl& s = *impl_;
+  const auto thyraX = Thyra::createVector(Teuchos::rcpFromRef(x));
+  s.model->bindScaled(&problem, &pattern, thyraX, lambda);
+  NOX::Thyra::Vector guess(thyraX);
+  // LOCA's constrained group: the lattice's group (the load factor as its parameter 0) bordered
+  // by the control equation, whose unknown is that parameter.
+  const auto top = Teuchos::rcp(new Teuchos::ParameterList("fracsim"));
+  top->sublist("NOX") = s.noxParameters;
+  Teuchos::ParameterList& constraints = top->sublist("LOCA").sublist("Constraints");
+  constraints.set("Bordered Solver Method", "Bordering");
+  const auto globalData = LOCA::createGlobalData(top);
+  LOCA::ParameterVector parameters;
+  parameters.addParameter("load factor", lambda);
+  const auto locaGroup =
+      Teuchos::rcp(new LOCA::Thyra::Group(globalData, guess, s.model, parameters, 0));
+  const auto constraint =
+      Teuchos::rcp(new ControlConstraint(control, x.getMap(), s.model->get_x_space()));
+  constraint->setX(guess);
+  constraint->setParam(0, lambda);
+  const auto parser = Teuchos::rcp(new LOCA::Parameter::SublistParser(globalData));
+  parser->parseSublists(top);
+  const auto group = Teuchos::rcp(new LOCA::MultiContinuation::ConstrainedGroup(
+      globalData, parser, Teuchos::rcpFromRef(constraints), locaGroup, constraint,
+      std::vector<int>{0}, false));
+
+  SolveReport report;
+  {
+    const auto solver = s.runNewton(group, report);
+    const auto& solution = solver->getSolutionGroup();
+    const auto& extended =
+        dynamic_cast<const LOCA::MultiContinuation::ExtendedVector&>(solution.getX());
+    const auto& state = dynamic_cast<const NOX::Thyra::Vector&>(*extended.getXVec());
+    x.update(1.0, *Extraction::getConstTpetraVector(state.getThyraRCPVector()), 0.0);
+    lambda = dynamic_cast<const LOCA::MultiContinuation::ConstrainedGroup&>(solution).getParam(0);
+  }
+  problem.setLoadFactor(lambda);
+  LOCA::destroyGlobalData(globalData);
   return report;
 }
 

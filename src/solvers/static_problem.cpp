@@ -8,7 +8,7 @@ StaticProblem::StaticProblem(const LinkSystem& system)
 void StaticProblem::evaluate(const Vector& x, Vector& residual, CrsMatrix* jacobian) {
   storedEnergy_ = jacobian ? system_.internalForceAndTangent(x, residual, *jacobian)
                            : system_.internalForce(x, residual);
-  residual.update(-1.0, *externalForce_, 1.0);
+  residual.update(-loadFactor_, *externalForce_, 1.0);
 }
 
 } // namespace fracsim

@@ -1,17 +1,22 @@
 // Time Integrator/Type = Static: quasi-static equilibrium in load steps (docs/model.md,
-// "Static"). Loads and prescribed displacements are evaluated at the pseudo-times t_k = k T / n
-// of the n = Load Steps increments up to T = Final Time; each step is solved by Newton from the
-// previous equilibrium.
+// "Static" and "Quasi-static control"). Under Load control, loads and prescribed displacements
+// are evaluated at the pseudo-times t_k = k T / n of the n = Load Steps increments up to
+// T = Final Time; under Sensor and Arc Length control they are their values at T times a load
+// factor that each step solves for, with a sensor target or an arc length. Every step is solved
+// by Newton from the previous equilibrium, and solved again after each break (event by event).
 
 #include "fracsim/base/errors.hpp"
+#include "fracsim/base/mpi.hpp"
 #include "fracsim/base/parameters.hpp"
 #include "fracsim/base/registry.hpp"
 #include "fracsim/geometry/lattice.hpp"
+#include "fracsim/io/output_settings.hpp"
 #include "fracsim/loads/conditions.hpp"
 #include "fracsim/parallel/link_system.hpp"
 #include "fracsim/solvers/nonlinear_solver.hpp"
 #include "fracsim/solvers/static_problem.hpp"
 #include "fracsim/time/fracture_state.hpp"
+#include "fracsim/time/load_control.hpp"
 #include "fracsim/time/run_context.hpp"
 #include "fracsim/time/stepper.hpp"
 #include "fracsim/time/time_settings.hpp"
@@ -32,13 +37,33 @@ public:
     Teuchos::ParameterList list("Static");
     declareInt(list, "Load Steps", 10,
                "Increments from t = 0 to Final Time; loads and prescribed displacements are "
-               "evaluated at these pseudo-times, and every step is written",
+               "evaluated at these pseudo-times (Load control), and every step is written",
                closed(1, 1.0e9));
+    declareChoice(list, "Control", "Load", {"Load", "Arc Length", "Sensor"},
+                  "Load: the loads and prescribed displacements at each step's pseudo-time; "
+                  "Arc Length and Sensor: their values at Final Time times one load factor "
+                  "that each step solves for, with the displacement moving by one arc length "
+                  "per step (the first step's, at a load factor of 1 / Load Steps), or with the "
+                  "Sensor component growing linearly to Sensor Final Value over the Load Steps "
+                  "(indirect displacement control); sensors.csv then has a load_factor column");
+    list.set("Sensor", std::string(""),
+             "Sensor control: the Opening or Displacement sensor component of Output/Sensors "
+             "it follows, as NAME:component (\"cmod:opening\", \"tip:v\")");
+    declareDouble(list, "Sensor Final Value", 0.0,
+                  "Sensor control: the component's value at the last load step [m or rad]; its "
+                  "sign must be the one the deck's loading gives it",
+                  anyNumber());
     return list;
   }
 
   void readSettings(const Teuchos::ParameterList& timeIntegrator) override {
-    steps_ = timeIntegrator.sublist("Static").get<int>("Load Steps");
+    const auto& list = timeIntegrator.sublist("Static");
+    steps_ = list.get<int>("Load Steps");
+    const auto& control = list.get<std::string>("Control");
+    control_ = control == "Load" ? Control::Load
+                                 : (control == "Sensor" ? Control::Sensor : Control::ArcLength);
+    sensorName_ = list.get<std::string>("Sensor");
+    sensorFinalValue_ = list.get<double>("Sensor Final Value");
   }
 
   StepperTraits traits() const override {
@@ -48,6 +73,7 @@ public:
     traits.restartable = false;
     traits.writesEveryStep = true;
     traits.stepName = "load step";
+    traits.findsLoadFactor = control_ != Control::Load;
     return traits;
   }
 
@@ -70,6 +96,10 @@ public:
     prescribed_ = std::make_unique<Vector>(map);
     previousDisplacement_ = std::make_unique<Vector>(map);
     previousInternal_ = std::make_unique<Vector>(map);
+    if (control_ != Control::Load) {
+      setUpControl(run);
+      state.loadFactor = 0.0; // the unloaded start
+    }
     return {steps_, finalTime_ / steps_};
   }
 
@@ -82,28 +112,48 @@ public:
     Vector &x = state.displacement, &internal = state.internalForce, &prescribed = *prescribed_;
     const bool root = system.comm()->getRank() == 0;
     const double t = stepTime(k);
-    prescribed.putScalar(0.0);
-    ownedConditions_->setPrescribedValues(
-        t, prescribed.getLocalViewHost(Tpetra::Access::ReadWrite).data());
-    problem_->externalForce().putScalar(0.0);
-    ownedConditions_->addExternalForces(
-        t, problem_->externalForce().getLocalViewHost(Tpetra::Access::ReadWrite).data());
     previousDisplacement_->update(1.0, x, 0.0);
     previousInternal_->update(1.0, internal, 0.0);
-    // Start from the prescribed values: Newton then never has to move constrained dofs.
-    {
-      const auto xv = x.getLocalViewHost(Tpetra::Access::ReadWrite);
-      const auto pv = prescribed.getLocalViewHost(Tpetra::Access::ReadOnly);
-      for (int row : ownedConditions_->constrainedRows())
-        xv(row, 0) = pv(row, 0);
-    }
-    SolveReport report = solver_->solve(*problem_, x, prescribed);
-    // Break the most critical links and solve the step again, until none violates.
+    SolveReport report;
     int resolves = 0;
-    auto& fracture = run_->fracture;
-    while (report.converged && fracture.breakLinks(x, t, fracture.maxBreaksPerSolve()) > 0) {
+    if (control_ == Control::Load || (control_ == Control::ArcLength && k == 1)) {
+      // Load control, and the first step of an arc-length run (at lambda = 1 / Load Steps).
+      const double factor = control_ == Control::Load ? 1.0 : 1.0 / steps_;
+      const double when = control_ == Control::Load ? t : finalTime_;
+      prescribed.putScalar(0.0);
+      ownedConditions_->setPrescribedValues(
+          when, prescribed.getLocalViewHost(Tpetra::Access::ReadWrite).data());
+      prescribed.scale(factor);
+      problem_->externalForce().putScalar(0.0);
+      ownedConditions_->addExternalForces(
+          when, problem_->externalForce().getLocalViewHost(Tpetra::Access::ReadWrite).data());
+      problem_->setLoadFactor(factor);
+      // Start from the prescribed values: Newton then never has to move constrained dofs.
+      {
+        const auto xv = x.getLocalViewHost(Tpetra::Access::ReadWrite);
+        const auto pv = prescribed.getLocalViewHost(Tpetra::Access::ReadOnly);
+        for (int row : ownedConditions_->constrainedRows())
+          xv(row, 0) = pv(row, 0);
+      }
       report = solver_->solve(*problem_, x, prescribed);
-      ++resolves;
+      // Break the most critical links and solve the step again, until none violates.
+      auto& fracture = run_->fracture;
+      while (report.converged && fracture.breakLinks(x, t, fracture.maxBreaksPerSolve()) > 0) {
+        report = solver_->solve(*problem_, x, prescribed);
+        ++resolves;
+      }
+      state.loadFactor = factor;
+      if (control_ == Control::ArcLength) {
+        prescribed.scale(1.0 / factor); // the pattern again, for the controlled steps
+        previousLoadFactor_ = 0.0;
+      }
+    } else {
+      report = controlledStep(k, t, resolves);
+    }
+    if (control_ == Control::ArcLength && report.converged) {
+      lastIncrement()->update(1.0, x, -1.0, *previousDisplacement_, 0.0);
+      if (k == 1)
+        arcLength_ = lastIncrement()->norm2();
     }
     if (root && resolves > 0)
       run_->log << "fracsim: load step " << k << ": " << resolves
@@ -117,12 +167,14 @@ public:
     }
     state.energy.stored = system.internalForce(x, internal);
     system.commitContact();
-    // What the supports apply at equilibrium: R = F_int - F_ext at the prescribed dofs.
+    // What the supports apply at equilibrium: R = F_int - lambda F_ext at the prescribed dofs.
     {
+      const double factor = control_ == Control::Load ? 1.0 : state.loadFactor;
       const auto fi = internal.getLocalViewHost(Tpetra::Access::ReadOnly);
       const auto fe = problem_->externalForce().getLocalViewHost(Tpetra::Access::ReadOnly);
       for (std::size_t i = 0; i < state.supportRows.size(); ++i)
-        state.supportReaction[i] = fi(state.supportRows[i], 0) - fe(state.supportRows[i], 0);
+        state.supportReaction[i] =
+            fi(state.supportRows[i], 0) - factor * fe(state.supportRows[i], 0);
     }
     // External work of loads and supports: at equilibrium they balance F_int, so the
     // trapezoidal rule on F_int . dx integrates their power.
@@ -131,16 +183,116 @@ public:
     Vector meanForce(system.ownedMap());
     meanForce.update(0.5, internal, 0.5, *previousInternal_, 0.0);
     state.energy.externalWork += meanForce.dot(increment);
-    if (root)
+    if (root) {
       run_->log << "fracsim: load step " << k << "/" << steps_ << " (t = " << t
                 << " s): " << report.iterations << " Newton iterations, ||r|| "
-                << report.residualNorms.front() << " -> " << report.residualNorms.back() << " N\n";
+                << report.residualNorms.front() << " -> " << report.residualNorms.back() << " N";
+      if (control_ != Control::Load)
+        run_->log << ", load factor " << state.loadFactor;
+      run_->log << "\n";
+    }
     return true;
   }
 
   double stepTime(int k) const override { return finalTime_ * k / steps_; }
 
 private:
+  /// How the steps' loads are set (Static/Control).
+  enum class Control { Load, ArcLength, Sensor };
+
+  /// The load pattern (loads and prescribed displacements at Final Time) and the control
+  /// equation of an Arc Length or Sensor run; InputError when the deck has no load to scale or
+  /// the sensor is not one of Output/Sensors.
+  void setUpControl(RunContext& run) {
+    const std::string path = "fracsim/Time Integrator/Static/Control";
+    prescribed_->putScalar(0.0);
+    ownedConditions_->setPrescribedValues(
+        finalTime_, prescribed_->getLocalViewHost(Tpetra::Access::ReadWrite).data());
+    problem_->externalForce().putScalar(0.0);
+    ownedConditions_->addExternalForces(
+        finalTime_, problem_->externalForce().getLocalViewHost(Tpetra::Access::ReadWrite).data());
+    if (prescribed_->normInf() == 0.0 && problem_->externalForce().normInf() == 0.0)
+      throw InputError(path + ": " + (control_ == Control::Sensor ? "Sensor" : "Arc Length") +
+                       " control scales the deck's loads and prescribed displacements, and at "
+                       "Final Time it has none (no Loads, no nonzero Boundary Conditions "
+                       "Displacement)");
+    if (control_ == Control::ArcLength) {
+      arcControl_ = std::make_unique<ArcLengthControl>(run.system.ownedMap());
+      return;
+    }
+    const std::string sensorPath = "fracsim/Time Integrator/Static/Sensor";
+    if (sensorName_.empty())
+      throw InputError(sensorPath + ": Sensor control needs the sensor component it follows "
+                                    "(e.g. \"cmod:opening\")");
+    if (sensorFinalValue_ == 0.0)
+      throw InputError("fracsim/Time Integrator/Static/Sensor Final Value: must not be 0 under "
+                       "Sensor control");
+    const ControlledSensor sensor =
+        findControlledSensor(sensorName_, run.output.sensors, sensorPath);
+    ownedPosition_.assign(static_cast<std::size_t>(run.lattice.numNodes()), -1);
+    const auto& owned = run.system.ownedNodes();
+    for (std::size_t i = 0; i < owned.size(); ++i)
+      ownedPosition_[static_cast<std::size_t>(owned[i])] = static_cast<int>(i);
+    sensorControl_ = std::make_unique<SensorControl>(sensor, run.lattice, ownedPosition_,
+                                                     rawMpiComm(*run.system.comm()));
+  }
+
+  /// One step of Sensor or Arc Length control, solved and re-solved after breaks; `resolves`
+  /// counts the re-solves.
+  SolveReport controlledStep(int k, double t, int& resolves) {
+    MotionState& state = *state_;
+    Vector& x = state.displacement;
+    ControlEquation* control = nullptr;
+    double lambda = state.loadFactor;
+    if (control_ == Control::Sensor) {
+      sensorControl_->setTarget(sensorFinalValue_ * k / steps_);
+      control = sensorControl_.get();
+      if (k == 1)
+        lambda = 0.0;
+    } else {
+      // From the last equilibrium by one arc length, starting along the last increment.
+      arcControl_->setStep(*previousDisplacement_, arcLength_);
+      control = arcControl_.get();
+      x.update(1.0, *lastIncrement(), 1.0);
+      const double last = lambda;
+      lambda = 2.0 * last - previousLoadFactor_;
+      previousLoadFactor_ = last;
+    }
+    SolveReport report = solver_->solveControlled(*problem_, *control, x, lambda, *prescribed_);
+    auto& fracture = run_->fracture;
+    while (report.converged && fracture.breakLinks(x, t, fracture.maxBreaksPerSolve()) > 0) {
+      report = solver_->solveControlled(*problem_, *control, x, lambda, *prescribed_);
+      ++resolves;
+    }
+    if (control_ == Control::Sensor && k == 1 && report.converged && lambda < 0.0)
+      throw InputError("fracsim/Time Integrator/Static/Sensor Final Value: " +
+                       std::to_string(sensorFinalValue_) +
+                       " has the sign opposite to what the "
+                       "deck's loading gives " +
+                       sensorName_ +
+                       " (the first step needed a load "
+                       "factor of " +
+                       std::to_string(lambda) + ")");
+    state.loadFactor = lambda;
+    return report;
+  }
+
+  /// The last step's displacement increment (the arc-length predictor).
+  Vector* lastIncrement() {
+    if (!lastIncrement_)
+      lastIncrement_ = std::make_unique<Vector>(run_->system.ownedMap());
+    return lastIncrement_.get();
+  }
+
+  Control control_ = Control::Load;
+  std::string sensorName_;
+  double sensorFinalValue_ = 0.0;
+  std::vector<int> ownedPosition_;
+  std::unique_ptr<SensorControl> sensorControl_;
+  std::unique_ptr<ArcLengthControl> arcControl_;
+  std::unique_ptr<Vector> lastIncrement_;
+  double arcLength_ = 0.0;
+  double previousLoadFactor_ = 0.0;
   int steps_ = 0;
   double finalTime_ = 0.0;
   RunContext* run_ = nullptr;

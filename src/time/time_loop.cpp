@@ -129,6 +129,7 @@ void TimeLoop::writeNow(double t, bool fields, bool tracked) const {
   step.linkBroken = &run_.fracture.broken();
   step.reactionRows = &state_.supportRows;
   step.reaction = state_.supportReaction.data();
+  step.loadFactor = state_.loadFactor;
   step.energy = currentEnergy();
   run_.outputs.write(step);
 }

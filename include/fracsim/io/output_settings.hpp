@@ -23,6 +23,9 @@ struct OutputSettings {
   double pictureMagnification = 1.0;       ///< displacement scale of the crack pictures
   double pictureCrackWidthScale = 0.0;     ///< crack line width / opening in pictures (0: uniform)
   std::vector<SensorSettings> sensors;     ///< Output/Sensors, in deck order (empty: none)
+  /// A load_factor column after time in sensors.csv and force_displacement.csv (controlled
+  /// static runs: Static/Control Arc Length or Sensor).
+  bool loadFactorColumn = false;
 };
 
 /// The valid Output list.

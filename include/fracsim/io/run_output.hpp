@@ -32,6 +32,7 @@ struct StepState {
   /// The force the supports apply to the lattice at reactionRows [N, N, N m]; nullptr: none.
   const double* reaction = nullptr;
   EnergyTerms energy;
+  double loadFactor = 1.0; ///< of a controlled static run (its load_factor columns)
   bool fields = true;  ///< a field step: fields.h5, energy.csv, force_displacement.csv, pictures
   bool tracked = true; ///< a tracked step: tracked.csv and sensors.csv rows
 };

@@ -46,16 +46,18 @@ struct CrackSummary {
 class SensorHistory {
 public:
   /// The sensors of `sensors` (which must outlive it) on this rank's owned nodes
-  /// (`ownedPosition`: each global node's place among them, or -1); rank 0 writes `path`.
-  /// Collective calls.
+  /// (`ownedPosition`: each global node's place among them, or -1); rank 0 writes `path`, with
+  /// a load_factor column after time when `loadFactorColumn`. Collective calls.
   SensorHistory(const std::string& path, const std::vector<SensorSettings>& sensors,
-                const Lattice& lattice, const std::vector<int>& ownedPosition, MPI_Comm comm);
+                bool loadFactorColumn, const Lattice& lattice,
+                const std::vector<int>& ownedPosition, MPI_Comm comm);
   ~SensorHistory();
   SensorHistory(const SensorHistory&) = delete;
   SensorHistory& operator=(const SensorHistory&) = delete;
 
-  /// The header line: "time," and the columns of sensorColumns().
-  static std::string header(const std::vector<SensorSettings>& sensors);
+  /// The header line: "time," ("time,load_factor," with `loadFactorColumn`) and the columns of
+  /// sensorColumns().
+  static std::string header(const std::vector<SensorSettings>& sensors, bool loadFactorColumn);
 
   /// Appends the row of one step (collective).
   void write(const StepState& state);

@@ -25,6 +25,27 @@ public:
   virtual void evaluate(const Vector& x, Vector& residual, CrsMatrix* jacobian) = 0;
 };
 
+/// The one scalar equation g(x, lambda) = 0 that closes a static problem whose loads and
+/// prescribed displacements all scale with a load factor lambda: the indirect displacement
+/// control of a sensor, or an arc length (docs/model.md, "Quasi-static control").
+class ControlEquation {
+public:
+  virtual ~ControlEquation() = default;
+  /// g(x, lambda), the same on every rank (collective).
+  virtual double value(const Vector& x, double lambda) = 0;
+  /// dg/dx on the owned dofs, into `gradient` (collective).
+  virtual void gradient(const Vector& x, double lambda, Vector& gradient) = 0;
+  /// dg/dlambda (collective).
+  virtual double lambdaDerivative(const Vector& x, double lambda) = 0;
+};
+
+/// A nonlinear problem whose external force scales with a load factor.
+class ScaledProblem : public NonlinearProblem {
+public:
+  /// Sets lambda for the evaluations that follow.
+  virtual void setLoadFactor(double lambda) = 0;
+};
+
 /// What one solve did.
 struct SolveReport {
   bool converged = false;
@@ -71,12 +92,22 @@ public:
   /// couple, the graph grows and a solve that failed starts again from the guess.
   SolveReport solve(NonlinearProblem& problem, Vector& x, const Vector& prescribed);
 
+  /// Solves r(x, lambda) = 0 together with control(x, lambda) = 0 for the displacement `x` and
+  /// the load factor `lambda`, from the guesses they hold (both updated in place): Newton
+  /// through NOX on LOCA's constrained group, whose bordering algorithm solves each Newton step
+  /// with the Jacobian's own linear solver. The constrained dofs take lambda times `pattern`.
+  SolveReport solveControlled(ScaledProblem& problem, ControlEquation& control, Vector& x,
+                              double& lambda, const Vector& pattern);
+
   /// The Stratimikos list in use, defaults filled.
   const Teuchos::ParameterList& linearSolverParameters() const;
 
 private:
   /// One NOX solve on the current graph.
   SolveReport solveOnce(NonlinearProblem& problem, Vector& x, const Vector& prescribed);
+  /// One controlled solve on the current graph.
+  SolveReport solveControlledOnce(ScaledProblem& problem, ControlEquation& control, Vector& x,
+                                  double& lambda, const Vector& pattern);
 
   struct Impl;
   std::unique_ptr<Impl> impl_;

@@ -6,8 +6,9 @@
 
 namespace fracsim {
 
-/// The residual of static equilibrium; its Jacobian is the consistent tangent stiffness.
-class StaticProblem : public NonlinearProblem {
+/// The residual of static equilibrium, F_int(x) - lambda F_ext; its Jacobian is the consistent
+/// tangent stiffness. lambda is 1 unless a quasi-static control sets it.
+class StaticProblem : public ScaledProblem {
 public:
   explicit StaticProblem(const LinkSystem& system);
 
@@ -16,6 +17,8 @@ public:
 
   void evaluate(const Vector& x, Vector& residual, CrsMatrix* jacobian) override;
 
+  void setLoadFactor(double lambda) override { loadFactor_ = lambda; }
+
   /// The stored energy at the last evaluation [J].
   double storedEnergy() const { return storedEnergy_; }
 
@@ -23,6 +26,7 @@ private:
   const LinkSystem& system_;
   Teuchos::RCP<Vector> externalForce_;
   double storedEnergy_ = 0.0;
+  double loadFactor_ = 1.0;
 };
 
 } // namespace fracsim

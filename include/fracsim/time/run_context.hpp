@@ -55,6 +55,8 @@ struct MotionState {
   /// (TimeLoop::currentEnergy() has them all).
   EnergyTerms energy;
   bool atRest = false; ///< a static run: no velocity in the outputs
+  /// The factor of the deck's loads and prescribed motions a controlled static run found.
+  double loadFactor = 1.0;
 };
 
 } // namespace fracsim

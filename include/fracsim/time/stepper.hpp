@@ -25,6 +25,8 @@ struct StepperTraits {
   bool restartable = true;          ///< writes checkpoints and restarts from them
   bool writesEveryStep = false;     ///< every step is an output step, whatever Output/Interval
   std::string stepName = "step";    ///< a step in messages ("load step")
+  bool findsLoadFactor = false;     ///< loads and prescribed motions scale with a load factor the
+                                    ///< scheme solves for (sensors.csv gets a load_factor column)
 };
 
 /// The steps a run takes: `steps` of `dt` up to Final Time.
