@@ -374,9 +374,9 @@ struct NonlinearSolver::Impl {
 
   explicit Impl(LinkSystem& s) : system(s) {}
 
-  /// The convergence tests of a solve on `group`: the deck's "Status Tests", or fracsim's
+  /// The convergence tests of a solve on `solved`: the deck's "Status Tests", or fracsim's
   /// (relative or absolute residual, relative update, finite values, iteration limit).
-  Teuchos::RCP<NOX::StatusTest::Generic> statusTestsFor(const NOX::Abstract::Group& group) const {
+  Teuchos::RCP<NOX::StatusTest::Generic> statusTestsFor(const NOX::Abstract::Group& solved) const {
     if (userStatusTests) {
       Teuchos::ParameterList printing = noxParameters.sublist("Printing");
       NOX::Utils utils(printing);
@@ -385,7 +385,7 @@ struct NonlinearSolver::Impl {
     }
     auto converged = Teuchos::rcp(new NOX::StatusTest::Combo(NOX::StatusTest::Combo::OR));
     converged->addStatusTest(Teuchos::rcp(
-        new NOX::StatusTest::NormF(const_cast<NOX::Abstract::Group&>(group),
+        new NOX::StatusTest::NormF(const_cast<NOX::Abstract::Group&>(solved),
                                    settings.relativeTolerance, NOX::StatusTest::NormF::Unscaled)));
     converged->addStatusTest(Teuchos::rcp(
         new NOX::StatusTest::NormF(settings.absoluteTolerance, NOX::StatusTest::NormF::Unscaled)));
@@ -397,13 +397,13 @@ struct NonlinearSolver::Impl {
     return all;
   }
 
-  /// Newton through NOX on `group`, recording into `report`; the solver, for its solution.
-  Teuchos::RCP<NOX::Solver::Generic> runNewton(const Teuchos::RCP<NOX::Abstract::Group>& group,
+  /// Newton through NOX on `solved`, recording into `report`; the solver, for its solution.
+  Teuchos::RCP<NOX::Solver::Generic> runNewton(const Teuchos::RCP<NOX::Abstract::Group>& solved,
                                                SolveReport& report) {
     auto parameters = Teuchos::rcp(new Teuchos::ParameterList(noxParameters));
     parameters->sublist("Solver Options")
         .set<Teuchos::RCP<NOX::Observer>>("Observer", Teuchos::rcp(new ConvergenceHistory(report)));
-    auto solver = NOX::Solver::buildSolver(group, statusTestsFor(*group), parameters);
+    auto solver = NOX::Solver::buildSolver(solved, statusTestsFor(*solved), parameters);
     NOX::StatusTest::StatusType status = NOX::StatusTest::Unconverged;
     try {
       status = solver->solve();
