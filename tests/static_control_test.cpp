@@ -287,3 +287,18 @@ TEST(StaticControl, ArcLengthWithoutALoadIsRefused) {
             std::string::npos)
       << message;
 }
+
+TEST(StaticControl, AStopSensorEndsTheRunOnceTheLoadHasFallen) {
+  // The chain's load falls to 0 at step 10 (the break): with a stop at half the peak the run
+  // ends there, successfully, with step 10 its last row.
+  const auto dir = scratch("StaticControl", "stop");
+  const std::string control = kGaugeControl + R"(
+      <Parameter name="Stop Sensor" type="string" value="pull:fx"/>
+      <Parameter name="Stop Below Peak Fraction" type="double" value="0.5"/>)";
+  writeChain(dir, control);
+  ASSERT_EQ(runDeckChecked(dir, chainDeck(control)), 0);
+  const auto rows = readCsv(dir / "results/chain/sensors.csv");
+  ASSERT_EQ(rows.size(), 11u);
+  EXPECT_NEAR(rows.back()[2], 0.0, 1e-6);
+  EXPECT_NEAR(rows.back()[5], 2.1e-6 * 10 / 20.0, 1e-15);
+}

@@ -21,6 +21,7 @@
 #include "fracsim/time/stepper.hpp"
 #include "fracsim/time/time_settings.hpp"
 
+#include <algorithm>
 #include <cmath>
 #include <memory>
 #include <ostream>
@@ -53,6 +54,15 @@ public:
                   "Sensor control: the component's value at the last load step [m or rad]; its "
                   "sign must be the one the deck's loading gives it",
                   anyNumber());
+    list.set("Stop Sensor", std::string(""),
+             "Arc Length and Sensor control: a Reaction sensor component of Output/Sensors, as "
+             "NAME:component (\"load:fy\"); the run ends, successfully, at the first step after "
+             "its peak where its magnitude falls below Stop Below Peak Fraction of the peak "
+             "magnitude (complete failure)");
+    declareDouble(list, "Stop Below Peak Fraction", 0.0,
+                  "With a Stop Sensor: the fraction of its peak below which the run ends (0: it "
+                  "runs all its Load Steps)",
+                  {0.0, 1.0, false, true});
     return list;
   }
 
@@ -64,6 +74,8 @@ public:
                                  : (control == "Sensor" ? Control::Sensor : Control::ArcLength);
     sensorName_ = list.get<std::string>("Sensor");
     sensorFinalValue_ = list.get<double>("Sensor Final Value");
+    stopSensorName_ = list.get<std::string>("Stop Sensor");
+    stopFraction_ = list.get<double>("Stop Below Peak Fraction");
   }
 
   StepperTraits traits() const override {
@@ -183,6 +195,8 @@ public:
     Vector meanForce(system.ownedMap());
     meanForce.update(0.5, internal, 0.5, *previousInternal_, 0.0);
     state.energy.externalWork += meanForce.dot(increment);
+    if (stopSensor_)
+      checkStop(k);
     if (root) {
       run_->log << "fracsim: load step " << k << "/" << steps_ << " (t = " << t
                 << " s): " << report.iterations << " Newton iterations, ||r|| "
@@ -195,6 +209,8 @@ public:
   }
 
   double stepTime(int k) const override { return finalTime_ * k / steps_; }
+
+  bool reachedEnd() const override { return ended_; }
 
 private:
   /// How the steps' loads are set (Static/Control).
@@ -216,6 +232,8 @@ private:
                        " control scales the deck's loads and prescribed displacements, and at "
                        "Final Time it has none (no Loads, no nonzero Boundary Conditions "
                        "Displacement)");
+    if (!stopSensorName_.empty())
+      setUpStop(run);
     if (control_ == Control::ArcLength) {
       arcControl_ = std::make_unique<ArcLengthControl>(run.system.ownedMap());
       return;
@@ -235,6 +253,56 @@ private:
       ownedPosition_[static_cast<std::size_t>(owned[i])] = static_cast<int>(i);
     sensorControl_ = std::make_unique<SensorControl>(sensor, run.lattice, ownedPosition_,
                                                      rawMpiComm(*run.system.comm()));
+  }
+
+  /// The Reaction sensor component whose fall below a fraction of its peak ends the run.
+  void setUpStop(RunContext& run) {
+    const std::string path = "fracsim/Time Integrator/Static/Stop Sensor";
+    const auto colon = stopSensorName_.rfind(':');
+    const std::string name = stopSensorName_.substr(0, colon);
+    const std::string component =
+        colon == std::string::npos ? "" : stopSensorName_.substr(colon + 1);
+    for (const SensorSettings& sensor : run.output.sensors)
+      if (sensor.name == name && sensor.type == SensorType::Reaction) {
+        const int dof =
+            component == "fx" ? 0 : (component == "fy" ? 1 : (component == "m" ? 2 : -1));
+        if (dof < 0)
+          throw InputError(path + ": a Reaction sensor has the components fx, fy and m, not \"" +
+                           component + "\"");
+        stopSensor_ = std::make_unique<SensorSettings>(sensor);
+        stopDof_ = dof;
+        if (stopFraction_ <= 0.0)
+          throw InputError("fracsim/Time Integrator/Static/Stop Below Peak Fraction: must be > 0 "
+                           "with a Stop Sensor");
+        return;
+      }
+    throw InputError(path + ": \"" + stopSensorName_ +
+                     "\" names no Reaction sensor of Output/Sensors (write NAME:fx, NAME:fy or "
+                     "NAME:m)");
+  }
+
+  /// Ends the run when the stop sensor has fallen below its fraction of the peak.
+  void checkStop(int k) {
+    const MotionState& state = *state_;
+    const auto& owned = run_->system.ownedNodes();
+    double mine = 0.0;
+    for (std::size_t i = 0; i < state.supportRows.size(); ++i) {
+      const int row = state.supportRows[i];
+      const int node = owned[static_cast<std::size_t>(row / 3)];
+      if (row % 3 == stopDof_ &&
+          std::binary_search(stopSensor_->nodes.begin(), stopSensor_->nodes.end(), node))
+        mine += state.supportReaction[i];
+    }
+    double value = 0.0;
+    MPI_Allreduce(&mine, &value, 1, MPI_DOUBLE, MPI_SUM, rawMpiComm(*run_->system.comm()));
+    peak_ = std::max(peak_, std::abs(value));
+    if (std::abs(value) < stopFraction_ * peak_) {
+      ended_ = true;
+      if (run_->system.comm()->getRank() == 0)
+        run_->log << "fracsim: load step " << k << ": " << stopSensorName_ << " fell to "
+                  << std::abs(value) << ", below " << stopFraction_ << " of its peak " << peak_
+                  << ": the specimen has failed; the run ends here\n";
+    }
   }
 
   /// One step of Sensor or Arc Length control, solved and re-solved after breaks; `resolves`
@@ -285,6 +353,12 @@ private:
   }
 
   Control control_ = Control::Load;
+  std::string stopSensorName_;
+  double stopFraction_ = 0.0;
+  std::unique_ptr<SensorSettings> stopSensor_;
+  int stopDof_ = 0;
+  double peak_ = 0.0;
+  bool ended_ = false;
   std::string sensorName_;
   double sensorFinalValue_ = 0.0;
   std::vector<int> ownedPosition_;

@@ -37,18 +37,28 @@ void TimeLoop::run() {
     write(0, stepper_.stepTime(0));
   }
   run_.progress.start(plan_.steps, stepper_.stepTime(plan_.steps));
+  int last = plan_.steps;
   for (int n = first; n < plan_.steps; ++n) {
     const double next = stepper_.stepTime(n + 1);
     advance(n + 1, n * plan_.dt, plan_.dt);
-    write(n + 1, next);
+    // The step the stepper ends on is the run's last: written as one.
+    const bool end = stepper_.reachedEnd();
+    if (end)
+      writeNow(next, true, true);
+    else
+      write(n + 1, next);
     if (traits_.checksEnergyBalance)
       stopIfUnstable(n + 1, next);
     checkpointOrStop(n + 1, next);
     run_.progress.step(n + 1, next);
+    if (end) {
+      last = n + 1;
+      break;
+    }
   }
   run_.progress.finish();
   if (run_.system.comm()->getRank() == 0)
-    stepper_.finish(run_.log, plan_.steps, cutSteps_);
+    stepper_.finish(run_.log, last, cutSteps_);
 }
 
 void TimeLoop::advance(int step, double t, double h) {

@@ -64,6 +64,9 @@ public:
   /// cut one); returns false, leaving the state as it was, when its solve did not converge.
   /// `fieldStep`: the loop writes the fields of this step (what only they need is made then).
   virtual bool takeStep(int step, double start, double length, bool fieldStep) = 0;
+  /// Whether the run has done what it was asked before its last step (a controlled static run
+  /// whose load fell below its stop fraction): the loop ends after the step just taken.
+  virtual bool reachedEnd() const { return false; }
   /// The time reached after `step` steps [s].
   virtual double stepTime(int step) const = 0;
   /// Writes what the run of `steps` steps, `cutSteps` of them cut, did as a whole (Newton
