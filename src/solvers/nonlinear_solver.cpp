@@ -228,13 +228,16 @@ private:
 };
 
 /// A ControlEquation as LOCA's constraint on the load factor (parameter 0): g, dg/dx as a
-/// one-column multivector on the owned dofs, dg/dlambda.
+/// one-column multivector on the owned dofs, dg/dlambda, all times `scale` (a stiffness [N/m]),
+/// so that the constraint's residual is a force like the rest and the tolerances in N apply
+/// to it too (a sensor target in metres would otherwise look met from the start).
 class ControlConstraint : public LOCA::MultiContinuation::ConstraintInterfaceMVDX {
 public:
-  ControlConstraint(ControlEquation& control, const Teuchos::RCP<const Map>& map,
+  ControlConstraint(ControlEquation& control, double scale, const Teuchos::RCP<const Map>& map,
                     const Teuchos::RCP<const Thyra::VectorSpaceBase<double>>& space)
-      : control_(control), map_(map), space_(space), x_(Teuchos::rcp(new Vector(map))),
-        values_(1, 1), derivative_(Thyra::createMembers(space, 1)),
+      : control_(control), scale_(scale), map_(map), space_(space),
+        x_(Teuchos::rcp(new Vector(map))), values_(1, 1),
+        derivative_(Thyra::createMembers(space, 1)),
         noxDerivative_(Teuchos::rcp(new NOX::Thyra::MultiVector(derivative_))) {}
 
   void copy(const ConstraintInterface& source) override {
@@ -246,7 +249,7 @@ public:
     validDerivative_ = false;
   }
   Teuchos::RCP<ConstraintInterface> clone(NOX::CopyType /*type*/) const override {
-    auto copy = Teuchos::rcp(new ControlConstraint(control_, map_, space_));
+    auto copy = Teuchos::rcp(new ControlConstraint(control_, scale_, map_, space_));
     copy->copy(*this);
     return copy;
   }
@@ -269,7 +272,7 @@ public:
   }
   NOX::Abstract::Group::ReturnType computeConstraints() override {
     if (!validValue_)
-      values_(0, 0) = control_.value(*x_, lambda_);
+      values_(0, 0) = scale_ * control_.value(*x_, lambda_);
     validValue_ = true;
     return NOX::Abstract::Group::Ok;
   }
@@ -279,7 +282,7 @@ public:
       control_.gradient(*x_, lambda_, gradient);
       Extraction::getTpetraMultiVector(derivative_)
           ->getVectorNonConst(0)
-          ->update(1.0, gradient, 0.0);
+          ->update(scale_, gradient, 0.0);
     }
     validDerivative_ = true;
     return NOX::Abstract::Group::Ok;
@@ -293,7 +296,7 @@ public:
     }
     for (std::size_t i = 0; i < paramIDs.size(); ++i)
       dgdp(0, static_cast<int>(i) + 1) =
-          paramIDs[i] == 0 ? control_.lambdaDerivative(*x_, lambda_) : 0.0;
+          paramIDs[i] == 0 ? scale_ * control_.lambdaDerivative(*x_, lambda_) : 0.0;
     return NOX::Abstract::Group::Ok;
   }
   bool isConstraints() const override { return validValue_; }
@@ -304,6 +307,7 @@ public:
 
 private:
   ControlEquation& control_;
+  double scale_;
   Teuchos::RCP<const Map> map_;
   Teuchos::RCP<const Thyra::VectorSpaceBase<double>> space_;
   Teuchos::RCP<Vector> x_;
@@ -559,8 +563,8 @@ SolveReport NonlinearSolver::solveControlledOnce(ScaledProblem& problem, Control
   parameters.addParameter("load factor", lambda);
   const auto locaGroup =
       Teuchos::rcp(new LOCA::Thyra::Group(globalData, guess, s.model, parameters, 0));
-  const auto constraint =
-      Teuchos::rcp(new ControlConstraint(control, x.getMap(), s.model->get_x_space()));
+  const auto constraint = Teuchos::rcp(new ControlConstraint(control, s.system.typicalStiffness(),
+                                                             x.getMap(), s.model->get_x_space()));
   constraint->setX(guess);
   constraint->setParam(0, lambda);
   const auto parser = Teuchos::rcp(new LOCA::Parameter::SublistParser(globalData));
