@@ -22,6 +22,7 @@
 #include "fracsim/time/time_settings.hpp"
 
 #include <algorithm>
+#include <array>
 #include <cmath>
 #include <memory>
 #include <ostream>
@@ -86,6 +87,7 @@ public:
     traits.writesEveryStep = true;
     traits.stepName = "load step";
     traits.findsLoadFactor = control_ != Control::Load;
+    traits.cutsSteps = control_ != Control::Load; // a controlled step is taken in parts
     return traits;
   }
 
@@ -118,19 +120,25 @@ public:
   /// The lattice starts unloaded, at rest, with zero internal force.
   void start(int /*first*/) override {}
 
-  bool takeStep(int k, double /*start*/, double /*length*/, bool /*fieldStep*/) override {
+  bool takeStep(int k, double start, double length, bool /*fieldStep*/) override {
     MotionState& state = *state_;
     LinkSystem& system = run_->system;
     Vector &x = state.displacement, &internal = state.internalForce, &prescribed = *prescribed_;
     const bool root = system.comm()->getRank() == 0;
     const double t = stepTime(k);
+    // A controlled step may be cut: its part ends at this fraction of the run.
+    const bool whole = std::abs(length - finalTime_ / steps_) <= 1e-12 * finalTime_;
+    const double fraction = whole ? static_cast<double>(k) / steps_ : (start + length) / finalTime_;
+    const double stepFraction = length * steps_ / finalTime_; // of a whole step
+    if (control_ != Control::Load)
+      saveForCut();
     previousDisplacement_->update(1.0, x, 0.0);
     previousInternal_->update(1.0, internal, 0.0);
     SolveReport report;
     int resolves = 0;
-    if (control_ == Control::Load || (control_ == Control::ArcLength && k == 1)) {
+    if (control_ == Control::Load || (control_ == Control::ArcLength && arcLength_ == 0.0)) {
       // Load control, and the first step of an arc-length run (at lambda = 1 / Load Steps).
-      const double factor = control_ == Control::Load ? 1.0 : 1.0 / steps_;
+      const double factor = control_ == Control::Load ? 1.0 : fraction;
       const double when = control_ == Control::Load ? t : finalTime_;
       prescribed.putScalar(0.0);
       ownedConditions_->setPrescribedValues(
@@ -158,14 +166,26 @@ public:
       if (control_ == Control::ArcLength) {
         prescribed.scale(1.0 / factor); // the pattern again, for the controlled steps
         previousLoadFactor_ = 0.0;
+        if (!report.converged) {
+          restoreAfterCut();
+          return false;
+        }
       }
     } else {
-      report = controlledStep(k, t, resolves);
+      report = controlledStep(k, t, fraction, stepFraction, resolves);
+      if (!report.converged) {
+        restoreAfterCut();
+        if (root)
+          run_->log << "fracsim: load step " << k << ": the controlled solve did not converge ("
+                    << report.iterations << " Newton iterations); the step is cut\n";
+        return false;
+      }
     }
     if (control_ == Control::ArcLength && report.converged) {
       lastIncrement()->update(1.0, x, -1.0, *previousDisplacement_, 0.0);
-      if (k == 1)
-        arcLength_ = lastIncrement()->norm2();
+      if (arcLength_ == 0.0)
+        arcLength_ = lastIncrement()->norm2() / stepFraction;
+      lastStepFraction_ = stepFraction;
     }
     if (root && resolves > 0)
       run_->log << "fracsim: load step " << k << ": " << resolves
@@ -307,23 +327,24 @@ private:
 
   /// One step of Sensor or Arc Length control, solved and re-solved after breaks; `resolves`
   /// counts the re-solves.
-  SolveReport controlledStep(int k, double t, int& resolves) {
+  SolveReport controlledStep(int k, double t, double fraction, double stepFraction, int& resolves) {
     MotionState& state = *state_;
     Vector& x = state.displacement;
     ControlEquation* control = nullptr;
     double lambda = state.loadFactor;
     if (control_ == Control::Sensor) {
-      sensorControl_->setTarget(sensorFinalValue_ * k / steps_);
+      sensorControl_->setTarget(sensorFinalValue_ * fraction);
       control = sensorControl_.get();
       if (k == 1)
         lambda = 0.0;
     } else {
       // From the last equilibrium by one arc length, starting along the last increment.
-      arcControl_->setStep(*previousDisplacement_, arcLength_);
+      arcControl_->setStep(*previousDisplacement_, arcLength_ * stepFraction);
       control = arcControl_.get();
-      x.update(1.0, *lastIncrement(), 1.0);
+      const double scale = stepFraction / lastStepFraction_;
+      x.update(scale, *lastIncrement(), 1.0);
       const double last = lambda;
-      lambda = 2.0 * last - previousLoadFactor_;
+      lambda = last + scale * (last - previousLoadFactor_);
       previousLoadFactor_ = last;
     }
     SolveReport report = solver_->solveControlled(*problem_, *control, x, lambda, *prescribed_);
@@ -343,6 +364,33 @@ private:
                        std::to_string(lambda) + ")");
     state.loadFactor = lambda;
     return report;
+  }
+
+  /// Keeps what a cut step must give back: the load factor, the predictor's history and the
+  /// broken links (the displacement and internal force are the previous* vectors).
+  void saveForCut() {
+    saved_ = {state_->loadFactor, previousLoadFactor_, lastStepFraction_, arcLength_};
+    savedBroken_ = run_->fracture.broken();
+    savedBreakTime_ = run_->fracture.breakTime();
+    savedFractureEnergy_ = run_->fracture.energy();
+    if (control_ == Control::ArcLength) {
+      if (!savedIncrement_)
+        savedIncrement_ = std::make_unique<Vector>(run_->system.ownedMap());
+      savedIncrement_->update(1.0, *lastIncrement(), 0.0);
+    }
+  }
+
+  /// The state before a step that did not converge, for the loop to take it in parts.
+  void restoreAfterCut() {
+    state_->displacement.update(1.0, *previousDisplacement_, 0.0);
+    state_->internalForce.update(1.0, *previousInternal_, 0.0);
+    state_->loadFactor = saved_[0];
+    previousLoadFactor_ = saved_[1];
+    lastStepFraction_ = saved_[2];
+    arcLength_ = saved_[3];
+    run_->fracture.restore(savedBroken_, savedBreakTime_, savedFractureEnergy_);
+    if (control_ == Control::ArcLength)
+      lastIncrement()->update(1.0, *savedIncrement_, 0.0);
   }
 
   /// The last step's displacement increment (the arc-length predictor).
@@ -365,7 +413,13 @@ private:
   std::unique_ptr<SensorControl> sensorControl_;
   std::unique_ptr<ArcLengthControl> arcControl_;
   std::unique_ptr<Vector> lastIncrement_;
-  double arcLength_ = 0.0;
+  double arcLength_ = 0.0;        ///< per whole step [m]; 0 until the first step sets it
+  double lastStepFraction_ = 1.0; ///< of a whole step, the last step taken (the predictor's)
+  std::array<double, 4> saved_{};
+  std::vector<char> savedBroken_;
+  std::vector<double> savedBreakTime_;
+  double savedFractureEnergy_ = 0.0;
+  std::unique_ptr<Vector> savedIncrement_;
   double previousLoadFactor_ = 0.0;
   int steps_ = 0;
   double finalTime_ = 0.0;
