@@ -20,17 +20,22 @@ Box domainFor(double cells) {
   return {0.0, 0.0, 2.0 * height, height};
 }
 
-void VoronoiLattice(benchmark::State& state) {
-  const Box box = domainFor(static_cast<double>(state.range(0)));
+/// Times `build` (nuclei, cells, links) and the sections and masses, counting cells.
+template <class Build> void timeLattice(benchmark::State& state, Build&& build) {
   int cells = 0;
   for (auto _ : state) {
-    Lattice lattice = clippedVoronoi(randomNuclei(box, 0.002, 0.001, 1), box);
+    Lattice lattice = build();
     completeLattice(lattice, 0.1, 2400.0, false);
     cells = lattice.numNodes();
     benchmark::DoNotOptimize(lattice.mass.data());
   }
   state.SetItemsProcessed(static_cast<int64_t>(state.iterations()) * cells);
   state.counters["cells"] = cells;
+}
+
+void VoronoiLattice(benchmark::State& state) {
+  const Box box = domainFor(static_cast<double>(state.range(0)));
+  timeLattice(state, [&] { return clippedVoronoi(randomNuclei(box, 0.002, 0.001, 1), box); });
 }
 BENCHMARK(VoronoiLattice)->Arg(10000)->Arg(100000)->Unit(benchmark::kMillisecond);
 
@@ -49,15 +54,7 @@ MaterialRegion notchedBeamFor(double cells) {
 
 void NotchedBeamLattice(benchmark::State& state) {
   const MaterialRegion beam = notchedBeamFor(static_cast<double>(state.range(0)));
-  int cells = 0;
-  for (auto _ : state) {
-    Lattice lattice = clippedVoronoi(randomNuclei(beam, 0.002, 0.001, 1), beam);
-    completeLattice(lattice, 0.1, 2400.0, false);
-    cells = lattice.numNodes();
-    benchmark::DoNotOptimize(lattice.mass.data());
-  }
-  state.SetItemsProcessed(static_cast<int64_t>(state.iterations()) * cells);
-  state.counters["cells"] = cells;
+  timeLattice(state, [&] { return clippedVoronoi(randomNuclei(beam, 0.002, 0.001, 1), beam); });
 }
 BENCHMARK(NotchedBeamLattice)->Arg(10000)->Arg(100000)->Unit(benchmark::kMillisecond);
 
