@@ -31,6 +31,7 @@ add_library(fracsim_core SHARED
   loads/conditions.cpp
   loads/region.cpp
   loads/time_function.cpp
+  model/deck_text.cpp
   model/input_deck.cpp
   model/model.cpp
   parallel/contact_system.cpp

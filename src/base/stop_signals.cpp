@@ -34,6 +34,10 @@ void requestStop(int signal) {
   requested = signal;
 }
 
+int requestedStopSignal() {
+  return requested;
+}
+
 void clearStopRequest() {
   requested = 0;
 }

@@ -5,15 +5,15 @@
 #include "fracsim/geometry/geometry_source.hpp"
 #include "fracsim/io/output_settings.hpp"
 #include "fracsim/loads/conditions.hpp"
+#include "fracsim/model/deck_text.hpp"
 #include "fracsim/physics/parameter_lists.hpp"
 #include "fracsim/time/time_settings.hpp"
 
+#include <Teuchos_StringInputSource.hpp>
 #include <Teuchos_XMLParameterListHelpers.hpp>
+#include <Teuchos_XMLParameterListReader.hpp>
 
-#include <cstdio>
 #include <filesystem>
-#include <fstream>
-#include <sstream>
 
 namespace fracsim {
 
@@ -32,21 +32,30 @@ Teuchos::RCP<Teuchos::ParameterList> fracsimValidParameters() {
 }
 
 Teuchos::RCP<Teuchos::ParameterList> readDeckFile(const std::string& path) {
-  std::ifstream in(path, std::ios::binary);
-  if (!in)
-    throw InputError("cannot read the deck '" + path + "'");
-  std::ostringstream text;
-  text << in.rdbuf();
-  if (in.bad())
-    throw InputError("cannot read the deck '" + path + "'");
-  return readDeckText(text.str(), path);
+  return readDeckText(readInputFile(path, "the deck"), path);
 }
 
 Teuchos::RCP<Teuchos::ParameterList> readDeckText(const std::string& xml, const std::string& name) {
+  const std::string text = withoutByteOrderMark(xml);
+  checkDeckShape(text, name);
+  Teuchos::XMLObject tree;
   try {
-    return Teuchos::getParametersFromXmlString(xml);
+    tree = Teuchos::StringInputSource(text).getObject();
   } catch (const std::exception& e) {
     // Teuchos' parser messages carry the line; keep them, prefixed by the file.
+    throw InputError("the deck '" + name + "' is not a valid XML parameter list: " + e.what());
+  }
+  // The raw strings first: Teuchos reads numbers by their prefix and keeps the last of two
+  // parameters of one name.
+  if (tree.getTag() == "ParameterList")
+    checkDeckValues(tree, kDeckRoot);
+  try {
+    Teuchos::XMLParameterListReader reader;
+    reader.setAllowsDuplicateSublists(false);
+    auto deck = Teuchos::parameterList();
+    deck->setParameters(reader.toParameterList(tree));
+    return deck;
+  } catch (const std::exception& e) {
     throw InputError("the deck '" + name + "' is not a valid XML parameter list: " + e.what());
   }
 }

@@ -33,6 +33,10 @@ void installStopHandlers();
 /// Asks for a stop as the signal `signal` would (for tests).
 void requestStop(int signal);
 
+/// The signal that asked this process to stop, or 0 (not collective: for waits outside the
+/// time loop, such as reading the deck).
+int requestedStopSignal();
+
 /// Clears a stop request (for tests).
 void clearStopRequest();
 
