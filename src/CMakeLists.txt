@@ -1,6 +1,7 @@
 # The model library (shared, so that every registered model's static registrar runs) and the
 # fracsim program.
 add_library(fracsim_core SHARED
+  app/command_line.cpp
   app/failure.cpp
   app/simulation.cpp
   base/mpi.cpp
