@@ -3,6 +3,7 @@
 #include "fracsim/base/errors.hpp"
 #include "fracsim/base/parameters.hpp"
 #include "fracsim/base/registry.hpp"
+#include "fracsim/geometry/cell_budget.hpp"
 #include "fracsim/geometry/geometry_source.hpp"
 #include "fracsim/geometry/tessellation.hpp"
 
@@ -34,8 +35,7 @@ public:
     const SpecimenShape shape = readSpecimenShape(parameters, path);
     const Box& box = shape.bounds;
     const double spacing = parameters.get<double>("Spacing");
-    if (box.area() / (spacing * spacing) > 2.0e8)
-      throw InputError(path + "/Spacing: too many cells for fracsim to build (2e8 at most)");
+    checkCellCount(box.area() / (spacing * spacing), path + "/Spacing");
     const bool square = parameters.get<std::string>("Pattern") == "Square";
     std::vector<Point2> nodes;
     try {

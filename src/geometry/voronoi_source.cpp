@@ -4,6 +4,7 @@
 #include "fracsim/base/errors.hpp"
 #include "fracsim/base/parameters.hpp"
 #include "fracsim/base/registry.hpp"
+#include "fracsim/geometry/cell_budget.hpp"
 #include "fracsim/geometry/geometry_source.hpp"
 #include "fracsim/geometry/tessellation.hpp"
 
@@ -41,9 +42,7 @@ public:
     const double minDistance = parameters.get<double>("Minimum Distance Factor") * cellSize;
     const double area = shape.material ? shape.material->area() : box.area();
     const double cells = area / (cellSize * cellSize);
-    if (cells > 2.0e8)
-      throw InputError(path + "/Cell Size: " + std::to_string(cells) +
-                       " cells is more than fracsim can build (2e8)");
+    checkCellCount(cells, path + "/Cell Size");
     std::vector<Point2> nuclei;
     try {
       const auto seed = static_cast<std::uint64_t>(parameters.get<int>("Seed"));

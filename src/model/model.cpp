@@ -13,10 +13,11 @@ Model setUpModel(Teuchos::ParameterList deck, const std::string& deckDirectory) 
   model.fracture = readFractureParameters(deck.sublist("Fracture"));
   model.contact = readContactParameters(deck.sublist("Contact"));
   model.geometryType = deck.sublist("Geometry").get<std::string>("Type");
+  // The step count is checked before the lattice takes its memory.
+  model.time = readTimeSettings(deck.sublist("Time Integrator"), kDeckRoot + "/Time Integrator");
   model.lattice = buildLattice(deck.sublist("Geometry"), kDeckRoot + "/Geometry",
                                model.material.density, deckDirectory);
   model.conditions = readConditions(deck, model.lattice, kDeckRoot);
-  model.time = readTimeSettings(deck.sublist("Time Integrator"), kDeckRoot + "/Time Integrator");
   model.stepper = createStepper(deck.sublist("Time Integrator"));
   model.output = readOutputSettings(deck.sublist("Output"), model.lattice, kDeckRoot + "/Output");
   model.output.sensors =

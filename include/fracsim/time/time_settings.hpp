@@ -20,6 +20,9 @@ std::vector<std::string> stepperTypes();
 /// The valid Time Integrator list.
 Teuchos::ParameterList timeIntegratorValidParameters();
 
+/// The most steps a run takes (Final Time / Time Step): the steps are counted in int.
+inline constexpr double kMaxSteps = 2147483647.0;
+
 /// The settings every scheme shares.
 struct TimeSettings {
   std::string type;
