@@ -28,6 +28,7 @@
 #include <mpi.h>
 
 #include <iostream>
+#include <sstream>
 
 namespace fracsim {
 
@@ -215,6 +216,23 @@ Teuchos::ParameterList defaultLinearSolver(int ranks, Jacobian jacobian, long lo
   return list;
 }
 
+/// The message of a Teuchos exception without its source location and throw counts
+/// ("./packages/nox/src/NOX_Direction_Factory.C:125:", "Throw number = 1", ...).
+std::string teuchosMessage(const std::string& what) {
+  std::istringstream lines(what);
+  std::string line, message;
+  while (std::getline(lines, line)) {
+    const bool location = line.find(".C:") != std::string::npos ||
+                          line.find(".cpp:") != std::string::npos ||
+                          line.find(".hpp:") != std::string::npos;
+    if (line.empty() || location || line.rfind("Throw number", 0) == 0 ||
+        line.rfind("Throw test that evaluated to true", 0) == 0)
+      continue;
+    message += (message.empty() ? "" : " ") + line;
+  }
+  return message.empty() ? what : message;
+}
+
 } // namespace
 
 struct NonlinearSolver::Impl {
@@ -224,6 +242,7 @@ struct NonlinearSolver::Impl {
   bool userStatusTests = false;
   Teuchos::ParameterList linearParameters;
   NewtonSettings settings;
+  std::string path; ///< the Time Integrator list, in messages
   Teuchos::RCP<LatticeModelEvaluator> model;
   /// One group for every solve: its Jacobian and the linear solver's set-up (KLU2's symbolic
   /// factorisation) carry over between iterations, steps and problems, until the graph grows.
@@ -240,6 +259,7 @@ NonlinearSolver::NonlinearSolver(LinkSystem& system, const Teuchos::ParameterLis
     : impl_(std::make_unique<Impl>(system)) {
   Impl& s = *impl_;
   s.settings = settings;
+  s.path = path;
   const int ranks = system.comm()->getSize();
   s.linearParameters =
       linear.numParams() > 0
@@ -327,7 +347,12 @@ SolveReport NonlinearSolver::solveOnce(NonlinearProblem& problem, Vector& x,
   Teuchos::RCP<NOX::StatusTest::Generic> tests;
   if (s.userStatusTests) {
     NOX::Utils utils(s.noxParameters.sublist("Printing"));
-    tests = NOX::StatusTest::buildStatusTests(s.statusTests, utils);
+    try {
+      tests = NOX::StatusTest::buildStatusTests(s.statusTests, utils);
+    } catch (const std::exception& e) {
+      throw InputError(s.path + "/Nonlinear Solver/Status Tests: NOX rejects it: " +
+                       teuchosMessage(e.what()));
+    }
   } else {
     auto converged = Teuchos::rcp(new NOX::StatusTest::Combo(NOX::StatusTest::Combo::OR));
     converged->addStatusTest(Teuchos::rcp(new NOX::StatusTest::NormF(
@@ -345,7 +370,13 @@ SolveReport NonlinearSolver::solveOnce(NonlinearProblem& problem, Vector& x,
   auto parameters = Teuchos::rcp(new Teuchos::ParameterList(s.noxParameters));
   parameters->sublist("Solver Options")
       .set<Teuchos::RCP<NOX::Observer>>("Observer", Teuchos::rcp(new ConvergenceHistory(report)));
-  auto solver = NOX::Solver::buildSolver(group, tests, parameters);
+  // NOX reads its list here, and throws on a value it does not know (a Direction Method).
+  Teuchos::RCP<NOX::Solver::Generic> solver;
+  try {
+    solver = NOX::Solver::buildSolver(group, tests, parameters);
+  } catch (const std::exception& e) {
+    throw InputError(s.path + "/Nonlinear Solver: NOX rejects it: " + teuchosMessage(e.what()));
+  }
   NOX::StatusTest::StatusType status = NOX::StatusTest::Unconverged;
   try {
     status = solver->solve();
