@@ -105,6 +105,9 @@ private:
     std::string line;
     while (std::getline(in_, line)) {
       ++line_;
+      // A UTF-8 byte-order mark (spreadsheets write one) is not part of the first field.
+      if (line_ == 1 && line.compare(0, 3, "\xEF\xBB\xBF") == 0)
+        line.erase(0, 3);
       const std::string text = trim(line);
       if (text.empty() || text[0] == '#')
         continue;

@@ -4,6 +4,10 @@
 #include "fracsim/base/parameters.hpp"
 #include "fracsim/loads/region.hpp"
 
+#include <cstdio>
+#include <map>
+#include <sstream>
+
 namespace fracsim {
 
 Teuchos::ParameterList outputValidParameters() {
@@ -50,6 +54,38 @@ Teuchos::ParameterList outputValidParameters() {
            "sensors.csv: time and the columns of each sensor (one sublist per sensor, any name), "
            "a row at every tracked output step; no sensor, no file");
   return list;
+}
+
+std::string snapshotFileName(double time) {
+  char name[64];
+  std::snprintf(name, sizeof name, "cracks_%gus.png", time * 1e6);
+  return name;
+}
+
+void checkSnapshotTimes(const std::vector<double>& times, double finalTime,
+                        const std::string& path) {
+  const std::string where = path + "/Snapshot Times";
+  std::map<std::string, double> names;
+  for (std::size_t k = 0; k < times.size(); ++k) {
+    std::ostringstream time;
+    time.precision(10);
+    time << times[k];
+    if (times[k] > finalTime) {
+      std::ostringstream message;
+      message << where << ": entry " << k << ", " << time.str()
+              << " s, is past Time Integrator/Final Time, " << finalTime
+              << " s: no picture would be drawn";
+      throw InputError(message.str());
+    }
+    const std::string name = snapshotFileName(times[k]);
+    if (const auto [it, added] = names.emplace(name, times[k]); !added) {
+      std::ostringstream message;
+      message.precision(10);
+      message << where << ": " << it->second << " s and " << times[k]
+              << " s give one picture, " << name << ": make them differ by more";
+      throw InputError(message.str());
+    }
+  }
 }
 
 OutputSettings readOutputSettings(const Teuchos::ParameterList& list, const Lattice& lattice,

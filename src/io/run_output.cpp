@@ -147,8 +147,7 @@ void RunOutput::continueFrom(const std::string& previous, int untilStep, double 
   // The pictures the previous run drew before the restart time are the restarted run's too.
   const auto& snapshots = s.settings.snapshotTimes;
   while (s.nextSnapshot < snapshots.size() && snapshots[s.nextSnapshot] <= until) {
-    char name[64];
-    std::snprintf(name, sizeof name, "cracks_%gus.png", snapshots[s.nextSnapshot] * 1e6);
+    const std::string name = snapshotFileName(snapshots[s.nextSnapshot]);
     if (!fs::exists(from / name))
       break;
     if (s.rank == 0)
@@ -244,8 +243,7 @@ void RunOutput::write(const StepState& state) {
         picture.time = state.time;
         picture.magnification = s.settings.pictureMagnification;
         picture.crackWidthScale = s.settings.pictureCrackWidthScale;
-        char name[64];
-        std::snprintf(name, sizeof name, "cracks_%gus.png", snapshots[s.nextSnapshot] * 1e6);
+        const std::string name = snapshotFileName(snapshots[s.nextSnapshot]);
         writeCrackPicture(picture, s.outputDirectory.file(name));
       }
       ++s.nextSnapshot;

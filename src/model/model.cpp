@@ -20,6 +20,7 @@ Model setUpModel(Teuchos::ParameterList deck, const std::string& deckDirectory) 
   model.conditions = readConditions(deck, model.lattice, kDeckRoot);
   model.stepper = createStepper(deck.sublist("Time Integrator"));
   model.output = readOutputSettings(deck.sublist("Output"), model.lattice, kDeckRoot + "/Output");
+  checkSnapshotTimes(model.output.snapshotTimes, model.time.finalTime, kDeckRoot + "/Output");
   model.output.sensors =
       readSensorSettings(deck.sublist("Output").sublist("Sensors"), model.lattice, model.conditions,
                          kDeckRoot + "/Output/Sensors");

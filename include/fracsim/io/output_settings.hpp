@@ -28,6 +28,14 @@ struct OutputSettings {
 /// The valid Output list.
 Teuchos::ParameterList outputValidParameters();
 
+/// The file of the crack picture at `time` [s]: cracks_<time in microseconds, %g>us.png.
+std::string snapshotFileName(double time);
+
+/// Refuses (InputError naming `path`/Snapshot Times) a snapshot time past `finalTime`, which
+/// would never be drawn, and two times that give one file name (5.0e-6 and 5.0000001e-6).
+void checkSnapshotTimes(const std::vector<double>& times, double finalTime,
+                        const std::string& path);
+
 /// The settings of a validated Output list; InputError naming `path` when a tracked node does
 /// not exist in `lattice` or the force-displacement region selects no cell. The sensors are
 /// read apart (readSensorSettings), since they need the boundary conditions.
