@@ -51,6 +51,13 @@ add_test(NAME cli_bad_decks
          COMMAND ${CMAKE_COMMAND} -DFRACSIM=$<TARGET_FILE:fracsim>
                  -DDATA=${CMAKE_CURRENT_SOURCE_DIR}/data -DWORK=${CMAKE_CURRENT_BINARY_DIR}/cli
                  -P ${CMAKE_CURRENT_SOURCE_DIR}/cli_bad_decks.cmake)
+add_test(NAME cli_refusals
+         COMMAND ${CMAKE_COMMAND} -DFRACSIM=$<TARGET_FILE:fracsim> -DMPIEXEC=${MPIEXEC_EXECUTABLE}
+                 -DDECK=${CMAKE_CURRENT_SOURCE_DIR}/data/small_deck.xml
+                 -DIMPULSE_DECK=${PROJECT_SOURCE_DIR}/inputs/impulse_elastic.xml
+                 -DWORK=${CMAKE_CURRENT_BINARY_DIR}/refusals
+                 -P ${CMAKE_CURRENT_SOURCE_DIR}/cli_refusals.cmake)
+set_tests_properties(cli_refusals PROPERTIES PROCESSORS 2)
 add_test(NAME cli_example_decks
          COMMAND ${CMAKE_COMMAND} -DFRACSIM=$<TARGET_FILE:fracsim>
                  -DINPUTS=${PROJECT_SOURCE_DIR}/inputs -DWORK=${CMAKE_CURRENT_BINARY_DIR}/examples
