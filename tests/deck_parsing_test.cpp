@@ -304,6 +304,27 @@ TEST(DeckCounts, SnapshotTimesMustBeDrawnAndDrawnToFilesOfTheirOwn) {
   }
 }
 
+TEST(DeckCounts, TheOutputEstimateCountsEveryOutputStepAndPicture) {
+  OutputSettings settings;
+  settings.interval = 10;
+  settings.trackedInterval = 5;
+  settings.trackedNodes = {3, 4};
+  settings.snapshotTimes = {1.0e-6};
+  // 100 steps: fields at 0, 10, ..., 100 and the last (12), tracked rows at 0, 5, ..., 100 and
+  // the last (22) of 1 + 3 * 2 numbers.
+  const double expected = 12 * (48.0 * 200 + 32.0 * 546) + 12 * 10 * 16.0 + 22 * 7 * 16.0 + 256.0e3;
+  EXPECT_DOUBLE_EQ(estimatedOutputBytes(settings, 100, 200, 546), expected);
+  settings.directory = scratch("results");
+  EXPECT_NO_THROW(checkOutputFits(settings, 100, 200, 546, "fracsim/Output"));
+  settings.interval = 1;
+  try {
+    checkOutputFits(settings, 1.0e15, 200, 546, "fracsim/Output");
+    ADD_FAILURE() << "1e15 field outputs fit";
+  } catch (const InputError& e) {
+    EXPECT_CONTAINS(e.what(), "fracsim/Output/Interval: the run would write at least");
+  }
+}
+
 TEST(LatticeFileText, AByteOrderMarkBeforeTheHeaderIsDropped) {
   const std::string nodes = scratch("bom_nodes.csv"), links = scratch("bom_links.csv");
   std::ofstream(nodes) << "\xEF\xBB\xBFid,x,y,mass,inertia\n0,0,0,1,0.1\n1,1,0,1,0.1\n";

@@ -4,7 +4,9 @@
 #include "fracsim/base/parameters.hpp"
 #include "fracsim/loads/region.hpp"
 
+#include <cmath>
 #include <cstdio>
+#include <filesystem>
 #include <map>
 #include <sstream>
 
@@ -85,6 +87,41 @@ void checkSnapshotTimes(const std::vector<double>& times, double finalTime,
               << " s give one picture, " << name << ": make them differ by more";
       throw InputError(message.str());
     }
+  }
+}
+
+double estimatedOutputBytes(const OutputSettings& settings, double steps, int cells, int links) {
+  const double fieldOutputs = std::floor(steps / settings.interval) + 2; // step 0 and the last
+  const double trackedRows = std::floor(steps / settings.trackedInterval) + 2;
+  const double fields = fieldOutputs * (48.0 * cells + 32.0 * links);
+  const double energy = fieldOutputs * 10 * 16.0;
+  const double tracked = trackedRows * (1 + 3.0 * static_cast<double>(settings.trackedNodes.size())) * 16.0;
+  const double pictures = 256.0e3 * static_cast<double>(settings.snapshotTimes.size());
+  return fields + energy + tracked + pictures;
+}
+
+void checkOutputFits(const OutputSettings& settings, double steps, int cells, int links,
+                     const std::string& path) {
+  namespace fs = std::filesystem;
+  fs::path folder = fs::absolute(settings.directory);
+  std::error_code error;
+  while (!fs::is_directory(folder, error) && folder.has_parent_path() &&
+         folder.parent_path() != folder)
+    folder = folder.parent_path();
+  const auto space = fs::space(folder, error);
+  if (error || space.capacity == 0)
+    return; // no file system to ask (or /proc): the writers report what fails
+  const double needed = estimatedOutputBytes(settings, steps, cells, links);
+  const double free = static_cast<double>(space.available);
+  if (needed > free) {
+    std::ostringstream message;
+    message.precision(3);
+    message << path << "/Interval: the run would write at least " << needed / 1.0e9
+            << " GB (" << std::floor(steps / settings.interval) + 2 << " field outputs of "
+            << cells << " cells and " << links << " links, and its histories), more than the "
+            << free / 1.0e9 << " GB free in " << folder.string()
+            << ": write fields less often, or to another disk";
+    throw InputError(message.str());
   }
 }
 

@@ -4,6 +4,8 @@
 #include "fracsim/model/input_deck.hpp"
 #include "fracsim/physics/parameter_lists.hpp"
 
+#include <cmath>
+
 namespace fracsim {
 
 Model setUpModel(Teuchos::ParameterList deck, const std::string& deckDirectory) {
@@ -21,6 +23,8 @@ Model setUpModel(Teuchos::ParameterList deck, const std::string& deckDirectory) 
   model.stepper = createStepper(deck.sublist("Time Integrator"));
   model.output = readOutputSettings(deck.sublist("Output"), model.lattice, kDeckRoot + "/Output");
   checkSnapshotTimes(model.output.snapshotTimes, model.time.finalTime, kDeckRoot + "/Output");
+  checkOutputFits(model.output, std::ceil(model.time.finalTime / model.time.timeStep),
+                  model.lattice.numNodes(), model.lattice.numLinks(), kDeckRoot + "/Output");
   model.output.sensors =
       readSensorSettings(deck.sublist("Output").sublist("Sensors"), model.lattice, model.conditions,
                          kDeckRoot + "/Output/Sensors");

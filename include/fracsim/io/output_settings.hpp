@@ -36,6 +36,16 @@ std::string snapshotFileName(double time);
 void checkSnapshotTimes(const std::vector<double>& times, double finalTime,
                         const std::string& path);
 
+/// A lower bound of the bytes a run of `steps` steps writes: fields.h5 (48 bytes a cell and 32
+/// a link at each output step), the rows of energy.csv and tracked.csv (16 bytes a number), the
+/// crack pictures (230 to 250 kB each, measured: 256 kB).
+double estimatedOutputBytes(const OutputSettings& settings, double steps, int cells, int links);
+
+/// Refuses (InputError naming `path`/Interval) a run whose estimatedOutputBytes exceed the space
+/// free on the file system of `path`'s Directory (its nearest existing folder).
+void checkOutputFits(const OutputSettings& settings, double steps, int cells, int links,
+                     const std::string& path);
+
 /// The settings of a validated Output list; InputError naming `path` when a tracked node does
 /// not exist in `lattice` or the force-displacement region selects no cell. The sensors are
 /// read apart (readSensorSettings), since they need the boundary conditions.
