@@ -107,8 +107,8 @@ TEST(DeckNumbers, DecimalNumbersReadToTheirValues) {
 }
 
 TEST(DeckNumbers, ANumberWithAnythingAfterItIsRefusedWithItsPath) {
-  for (const char* text : {"3,0e10", "3.0e10abc", "0x10", "0x1p3", "", ".", "e5", "1e", "1e+",
-                           "1.0.0", "1 2", "--1"})
+  for (const char* text :
+       {"3,0e10", "3.0e10abc", "0x10", "0x1p3", "", ".", "e5", "1e", "1e+", "1.0.0", "1 2", "--1"})
     EXPECT_CONTAINS(errorOfDouble(text), "fracsim/X: \"" + std::string(text) +
                                              "\" is not a number written whole in decimal");
 }
@@ -148,9 +148,9 @@ TEST(DeckNumbers, IntegersMustBeWholeAndInRange) {
 }
 
 TEST(DeckText, EveryNumberOfTheDeckIsReadWholeAndNamedByItsPath) {
-  EXPECT_CONTAINS(
-      errorOfDeck(smallDeckWith(kModulus, R"(name="Young's Modulus" type="double" value="3,0e10")")),
-      "fracsim/Material/Young's Modulus: \"3,0e10\" is not a number written whole");
+  EXPECT_CONTAINS(errorOfDeck(smallDeckWith(
+                      kModulus, R"(name="Young's Modulus" type="double" value="3,0e10")")),
+                  "fracsim/Material/Young's Modulus: \"3,0e10\" is not a number written whole");
   EXPECT_CONTAINS(errorOfDeck(smallDeckWith("{0.0, 5.0, 0.0}", "{0.0, 0.02abc, 0.0}")),
                   "fracsim/Initial Conditions/spin/Velocity, entry 1: \"0.02abc\"");
   EXPECT_CONTAINS(errorOfDeck(smallDeckWith(kSeed, R"(name="Seed" type="int" value="3.7")")),
@@ -266,9 +266,10 @@ TEST(DeckCounts, AStepCountBeyondIntIsRefusedNamingTheTimeStep) {
 TEST(DeckCounts, ALatticeBeyondTheMachineIsRefusedBeforeItIsBuilt) {
   const std::string size = R"(name="Cell Size" type="double" value="0.002")";
   // 0.04 x 0.02 m at 1e-6 m: 8e8 cells.
-  EXPECT_CONTAINS(errorOfDeck(smallDeckWith(size, R"(name="Cell Size" type="double" value="1e-6")")),
-                  "fracsim/Geometry/Voronoi/Cell Size: gives about 8e+08 cells, more than "
-                  "fracsim builds (2e8)");
+  EXPECT_CONTAINS(
+      errorOfDeck(smallDeckWith(size, R"(name="Cell Size" type="double" value="1e-6")")),
+      "fracsim/Geometry/Voronoi/Cell Size: gives about 8e+08 cells, more than "
+      "fracsim builds (2e8)");
   const double available = availableMemoryPerRank();
   ASSERT_GT(available, 1.0e6);
   const double tooMany = 2.0 * available / kBytesPerCell;

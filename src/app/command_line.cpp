@@ -52,8 +52,8 @@ std::string commandLineProblem(int argc, const char* const argv[]) {
       // --kokkos-num-devices=N,SKIP: the device Kokkos skips follows a comma.
       const std::string count = name == "num-devices" ? value.substr(0, value.find(',')) : value;
       if (!isIntegerAtLeast(count, kokkos.least))
-        return option + " needs a whole number of at least " + std::to_string(kokkos.least) +
-               " (" + option + "=N), got \"" + value + "\"";
+        return option + " needs a whole number of at least " + std::to_string(kokkos.least) + " (" +
+               option + "=N), got \"" + value + "\"";
     }
   }
   return "";

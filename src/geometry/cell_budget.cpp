@@ -59,8 +59,8 @@ std::string gigabytes(double bytes) {
 double availableMemoryPerRank() {
   double available = memAvailable();
   if (available <= 0.0)
-    available = static_cast<double>(sysconf(_SC_AVPHYS_PAGES)) *
-                static_cast<double>(sysconf(_SC_PAGESIZE));
+    available =
+        static_cast<double>(sysconf(_SC_AVPHYS_PAGES)) * static_cast<double>(sysconf(_SC_PAGESIZE));
   const double limit = numberInFile("/sys/fs/cgroup/memory.max");
   const double used = numberInFile("/sys/fs/cgroup/memory.current");
   if (limit > 0.0 && used >= 0.0)

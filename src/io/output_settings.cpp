@@ -83,8 +83,8 @@ void checkSnapshotTimes(const std::vector<double>& times, double finalTime,
     if (const auto [it, added] = names.emplace(name, times[k]); !added) {
       std::ostringstream message;
       message.precision(10);
-      message << where << ": " << it->second << " s and " << times[k]
-              << " s give one picture, " << name << ": make them differ by more";
+      message << where << ": " << it->second << " s and " << times[k] << " s give one picture, "
+              << name << ": make them differ by more";
       throw InputError(message.str());
     }
   }
@@ -95,7 +95,8 @@ double estimatedOutputBytes(const OutputSettings& settings, double steps, int ce
   const double trackedRows = std::floor(steps / settings.trackedInterval) + 2;
   const double fields = fieldOutputs * (48.0 * cells + 32.0 * links);
   const double energy = fieldOutputs * 10 * 16.0;
-  const double tracked = trackedRows * (1 + 3.0 * static_cast<double>(settings.trackedNodes.size())) * 16.0;
+  const double tracked =
+      trackedRows * (1 + 3.0 * static_cast<double>(settings.trackedNodes.size())) * 16.0;
   const double pictures = 256.0e3 * static_cast<double>(settings.snapshotTimes.size());
   return fields + energy + tracked + pictures;
 }
@@ -116,9 +117,9 @@ void checkOutputFits(const OutputSettings& settings, double steps, int cells, in
   if (needed > free) {
     std::ostringstream message;
     message.precision(3);
-    message << path << "/Interval: the run would write at least " << needed / 1.0e9
-            << " GB (" << std::floor(steps / settings.interval) + 2 << " field outputs of "
-            << cells << " cells and " << links << " links, and its histories), more than the "
+    message << path << "/Interval: the run would write at least " << needed / 1.0e9 << " GB ("
+            << std::floor(steps / settings.interval) + 2 << " field outputs of " << cells
+            << " cells and " << links << " links, and its histories), more than the "
             << free / 1.0e9 << " GB free in " << folder.string()
             << ": write fields less often, or to another disk";
     throw InputError(message.str());

@@ -205,8 +205,8 @@ void checkDeckShape(const std::string& xml, const std::string& name) {
   if (xml.size() > kMaxDeckBytes)
     throw InputError("the deck '" + name + "' is larger than " + megabytes(kMaxDeckBytes) +
                      ", the most fracsim reads");
-  if (xml.size() >= 2 && ((xml[0] == '\xFF' && xml[1] == '\xFE') ||
-                          (xml[0] == '\xFE' && xml[1] == '\xFF')))
+  if (xml.size() >= 2 &&
+      ((xml[0] == '\xFF' && xml[1] == '\xFE') || (xml[0] == '\xFE' && xml[1] == '\xFF')))
     throw InputError("the deck '" + name + "' is UTF-16 (it starts with a UTF-16 byte-order " +
                      "mark): save it as UTF-8");
   int depth = 0;

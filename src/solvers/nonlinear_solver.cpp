@@ -350,8 +350,8 @@ SolveReport NonlinearSolver::solveOnce(NonlinearProblem& problem, Vector& x,
     try {
       tests = NOX::StatusTest::buildStatusTests(s.statusTests, utils);
     } catch (const std::exception& e) {
-      throw InputError(s.path + "/Nonlinear Solver/Status Tests: NOX rejects it: " +
-                       teuchosMessage(e.what()));
+      throw InputError(
+          s.path + "/Nonlinear Solver/Status Tests: NOX rejects it: " + teuchosMessage(e.what()));
     }
   } else {
     auto converged = Teuchos::rcp(new NOX::StatusTest::Combo(NOX::StatusTest::Combo::OR));

@@ -36,10 +36,10 @@ void checkDeckShape(const std::string& xml, const std::string& name);
 /// A double written whole in decimal ("3.0e10", "-2", ".5"), finite and normal (zero or of
 /// magnitude at least 2.2e-308: fracsim flushes subnormals to zero); InputError("`where`: ...")
 /// otherwise.
-double parseDeckDouble(const std::string& text, const std::string& where);
+double parseDeckDouble(const std::string& raw, const std::string& where);
 
 /// An integer written whole in decimal within [lo, hi]; InputError("`where`: ...") otherwise.
-long long parseDeckInteger(const std::string& text, const std::string& where, long long lo,
+long long parseDeckInteger(const std::string& raw, const std::string& where, long long lo,
                            long long hi);
 
 /// Checks the raw strings of a deck's XML tree before Teuchos converts them: every number of a
