@@ -4,6 +4,7 @@ add_library(fracsim_core SHARED
   app/command_line.cpp
   app/failure.cpp
   app/simulation.cpp
+  base/errors.cpp
   base/mpi.cpp
   base/parameters.cpp
   base/remote_node_values.cpp

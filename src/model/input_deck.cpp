@@ -42,8 +42,9 @@ Teuchos::RCP<Teuchos::ParameterList> readDeckText(const std::string& xml, const 
   try {
     tree = Teuchos::StringInputSource(text).getObject();
   } catch (const std::exception& e) {
-    // Teuchos' parser messages carry the line; keep them, prefixed by the file.
-    throw InputError("the deck '" + name + "' is not a valid XML parameter list: " + e.what());
+    // Teuchos' parser messages carry the line; keep them (without its source location).
+    throw InputError("the deck '" + name +
+                     "' is not a valid XML parameter list: " + teuchosMessage(e.what()));
   }
   // The raw strings first: Teuchos reads numbers by their prefix and keeps the last of two
   // parameters of one name.
@@ -56,7 +57,8 @@ Teuchos::RCP<Teuchos::ParameterList> readDeckText(const std::string& xml, const 
     deck->setParameters(reader.toParameterList(tree));
     return deck;
   } catch (const std::exception& e) {
-    throw InputError("the deck '" + name + "' is not a valid XML parameter list: " + e.what());
+    throw InputError("the deck '" + name +
+                     "' is not a valid XML parameter list: " + teuchosMessage(e.what()));
   }
 }
 

@@ -28,7 +28,6 @@
 #include <mpi.h>
 
 #include <iostream>
-#include <sstream>
 
 namespace fracsim {
 
@@ -214,23 +213,6 @@ Teuchos::ParameterList defaultLinearSolver(int ranks, Jacobian jacobian, long lo
   ifpack2.set("Prec Type", "AMESOS2");
   ifpack2.sublist("Ifpack2 Settings").sublist("Amesos2");
   return list;
-}
-
-/// The message of a Teuchos exception without its source location and throw counts
-/// ("./packages/nox/src/NOX_Direction_Factory.C:125:", "Throw number = 1", ...).
-std::string teuchosMessage(const std::string& what) {
-  std::istringstream lines(what);
-  std::string line, message;
-  while (std::getline(lines, line)) {
-    const bool location = line.find(".C:") != std::string::npos ||
-                          line.find(".cpp:") != std::string::npos ||
-                          line.find(".hpp:") != std::string::npos;
-    if (line.empty() || location || line.rfind("Throw number", 0) == 0 ||
-        line.rfind("Throw test that evaluated to true", 0) == 0)
-      continue;
-    message += (message.empty() ? "" : " ") + line;
-  }
-  return message.empty() ? what : message;
 }
 
 } // namespace

@@ -21,4 +21,9 @@ public:
   using std::runtime_error::runtime_error;
 };
 
+/// The message of a Teuchos exception (TEUCHOS_TEST_FOR_EXCEPTION) without its source location
+/// and throw counts ("./packages/nox/src/NOX_Direction_Factory.C:125:", "Throw number = 1",
+/// "Throw test that evaluated to true: ..."), for messages to users; any other text unchanged.
+std::string teuchosMessage(const std::string& what);
+
 } // namespace fracsim
