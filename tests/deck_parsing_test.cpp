@@ -189,6 +189,32 @@ TEST(DeckText, ANameGivenTwiceInOneListIsRefused) {
   EXPECT_EQ(errorOfDeck(smallDeckText()), "");
 }
 
+TEST(DeckText, ABoolIsOneOfTeuchosSpellings) {
+  const std::string material = R"(<ParameterList name="Material">)";
+  const auto withContact = [&](const std::string& value) {
+    return smallDeckWith(material, R"(<ParameterList name="Contact"><Parameter name="Enabled" )"
+                                   R"(type="bool" value=")" +
+                                       value + R"("/></ParameterList>)" + material);
+  };
+  EXPECT_CONTAINS(errorOfDeck(withContact("maybe")),
+                  "fracsim/Contact/Enabled: \"maybe\" is not a bool: write true or false");
+  EXPECT_CONTAINS(errorOfDeck(withContact("")), "fracsim/Contact/Enabled: \"\" is not a bool");
+  EXPECT_EQ(errorOfDeck(withContact("TRUE")), "");
+  EXPECT_EQ(errorOfDeck(withContact("false")), "");
+}
+
+TEST(DeckText, XmlErrorsKeepTheLineWithoutTeuchosSourcePath) {
+  try {
+    readDeckText("<ParameterList name=\"fracsim\">\n\n<Parameter name=\"x\"", "cut.xml");
+    ADD_FAILURE() << "a cut deck was read";
+  } catch (const InputError& e) {
+    EXPECT_CONTAINS(e.what(), "the deck 'cut.xml' is not a valid XML parameter list: ");
+    EXPECT_CONTAINS(e.what(), "XML parse error at line 3");
+    EXPECT_EQ(std::string(e.what()).find("packages/"), std::string::npos) << e.what();
+    EXPECT_EQ(std::string(e.what()).find("Throw number"), std::string::npos) << e.what();
+  }
+}
+
 TEST(DeckText, AUtf8ByteOrderMarkIsAcceptedAndUtf16Refused) {
   const auto deck = readDeckText("\xEF\xBB\xBF" + smallDeckText(), "bom.xml");
   EXPECT_EQ(deck->sublist("Material").get<double>("Young's Modulus"), 3.0e10);

@@ -293,6 +293,10 @@ std::vector<Point2> firstBreaks(const std::string& name, const std::string& fina
   const std::string from = deck.substr(deck.find("<Parameter name=\"Final Time\""));
   deck.replace(deck.find(from.substr(0, from.find("/>") + 2)), from.find("/>") + 2,
                "<Parameter name=\"Final Time\" type=\"double\" value=\"" + finalTime + "\"/>");
+  // The shortened run draws none of the deck's pictures (a time past Final Time is refused).
+  const auto snapshots = deck.find("<Parameter name=\"Snapshot Times\"");
+  if (snapshots != std::string::npos)
+    deck.erase(snapshots, deck.find("/>", snapshots) + 2 - snapshots);
   const auto dir = fracsim::testing::scratch("Specimen", name);
   EXPECT_EQ(fracsim::testing::runDeckChecked(dir, deck), 0);
   const auto folder = dir / "results" / name;

@@ -138,6 +138,16 @@ void checkNumber(NumberKind kind, const std::string& text, const std::string& wh
 
 /// Checks the value string of one parameter of the given Teuchos type.
 void checkValue(const std::string& type, const std::string& value, const std::string& where) {
+  if (type == "bool") {
+    // Teuchos' spellings (XMLObject::getRequiredBool), in any case.
+    std::string word;
+    for (const char c : trim(value))
+      word += static_cast<char>(std::tolower(static_cast<unsigned char>(c)));
+    for (const char* spelling : {"true", "false", "yes", "no", "1", "0"})
+      if (word == spelling)
+        return;
+    throw InputError(where + ": " + quoted(value) + " is not a bool: write true or false");
+  }
   const std::string arrayPrefix = "Array(";
   if (type.compare(0, arrayPrefix.size(), arrayPrefix) == 0 && type.back() == ')') {
     const NumberKind kind = kindOf(type.substr(arrayPrefix.size(), type.size() - 7));
@@ -173,11 +183,14 @@ std::string readInputFile(const std::string& path, const std::string& what, std:
   std::string text;
   std::vector<char> buffer(std::size_t{1} << 16);
   while (true) {
-    stopIfAsked(what, path);
     pollfd waiting{file.get(), POLLIN, 0};
     const int ready = ::poll(&waiting, 1, 200); // ms: how soon a stop signal is seen
-    if (ready == 0 || (ready < 0 && errno == EINTR))
+    // Only a wait ends at a stop signal: a file at hand is read whole, and the time loop
+    // answers a stop asked for meanwhile after its first step.
+    if (ready == 0 || (ready < 0 && errno == EINTR)) {
+      stopIfAsked(what, path);
       continue;
+    }
     if (ready < 0)
       throw InputError("cannot read " + name + ": " + std::strerror(errno));
     const ssize_t got = ::read(file.get(), buffer.data(), buffer.size());

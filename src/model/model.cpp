@@ -17,14 +17,19 @@ Model setUpModel(Teuchos::ParameterList deck, const std::string& deckDirectory) 
   model.geometryType = deck.sublist("Geometry").get<std::string>("Type");
   // The step count is checked before the lattice takes its memory.
   model.time = readTimeSettings(deck.sublist("Time Integrator"), kDeckRoot + "/Time Integrator");
+  model.stepper = createStepper(deck.sublist("Time Integrator"));
+  const double steps = model.stepper->plannedSteps(model.time);
+  checkStepCount(steps, kDeckRoot + "/Time Integrator");
   model.lattice = buildLattice(deck.sublist("Geometry"), kDeckRoot + "/Geometry",
                                model.material.density, deckDirectory);
   model.conditions = readConditions(deck, model.lattice, kDeckRoot);
-  model.stepper = createStepper(deck.sublist("Time Integrator"));
   model.output = readOutputSettings(deck.sublist("Output"), model.lattice, kDeckRoot + "/Output");
   checkSnapshotTimes(model.output.snapshotTimes, model.time.finalTime, kDeckRoot + "/Output");
-  checkOutputFits(model.output, std::ceil(model.time.finalTime / model.time.timeStep),
-                  model.lattice.numNodes(), model.lattice.numLinks(), kDeckRoot + "/Output");
+  OutputSettings written = model.output;
+  if (model.stepper->traits().writesEveryStep)
+    written.interval = written.trackedInterval = 1;
+  checkOutputFits(written, std::ceil(steps), model.lattice.numNodes(), model.lattice.numLinks(),
+                  kDeckRoot + "/Output");
   model.output.sensors =
       readSensorSettings(deck.sublist("Output").sublist("Sensors"), model.lattice, model.conditions,
                          kDeckRoot + "/Output/Sensors");

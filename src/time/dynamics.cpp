@@ -112,6 +112,7 @@ double Dynamics::criticalTimeStep() const {
 }
 
 int Dynamics::stepsFor(double finalTime, double dt) {
+  checkStepCount(finalTime / dt, "fracsim/Time Integrator");
   return std::max(1, static_cast<int>(std::ceil(finalTime / dt - 1e-9)));
 }
 

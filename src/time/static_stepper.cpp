@@ -41,6 +41,8 @@ public:
     steps_ = timeIntegrator.sublist("Static").get<int>("Load Steps");
   }
 
+  double plannedSteps(const TimeSettings& /*time*/) const override { return steps_; }
+
   StepperTraits traits() const override {
     StepperTraits traits;
     traits.name = "Static";

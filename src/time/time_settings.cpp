@@ -63,15 +63,18 @@ TimeSettings readTimeSettings(const Teuchos::ParameterList& list, const std::str
             << settings.timeStep << " s";
     throw InputError(message.str());
   }
-  // The steps are counted in int: a count beyond it wraps (Time Step 4e-13 over 1e-3 s ran one
+  return settings;
+}
+
+void checkStepCount(double steps, const std::string& path) {
+  // The steps are counted in int: a count beyond it wrapped (Time Step 4e-13 over 1e-3 s ran one
   // step), and one near it would run for years.
-  if (const double steps = settings.finalTime / settings.timeStep; !(steps <= kMaxSteps)) {
+  if (!(steps <= kMaxSteps)) {
     std::ostringstream message;
     message << path << "/Time Step: Final Time / Time Step is " << steps
             << " steps, more than fracsim takes (" << kMaxSteps << ")";
     throw InputError(message.str());
   }
-  return settings;
 }
 
 std::unique_ptr<Stepper> createStepper(const Teuchos::ParameterList& list) {

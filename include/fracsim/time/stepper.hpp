@@ -5,6 +5,8 @@
 // around the steps (start and restart, outputs, checkpoints, stop signals, step cutting, the
 // energy-balance check, progress) is the TimeLoop's, written once for every scheme.
 
+#include "fracsim/time/time_settings.hpp"
+
 #include <Teuchos_ParameterList.hpp>
 
 #include <iosfwd>
@@ -45,6 +47,12 @@ public:
   virtual void readSettings(const Teuchos::ParameterList& timeIntegrator) = 0;
   /// What the loop does around this scheme's steps.
   virtual StepperTraits traits() const = 0;
+  /// The steps a run of `time` takes as far as the deck says, before the lattice is built
+  /// (its critical step may shorten an explicit step): Final Time / Time Step, unless the
+  /// scheme counts its steps otherwise. Set-up refuses more than kMaxSteps.
+  virtual double plannedSteps(const TimeSettings& time) const {
+    return time.finalTime / time.timeStep;
+  }
 
   /// Sets the scheme up on `run` and `state` (at t = 0, before a restart takes its state) and
   /// returns its steps; both must outlive the stepper's use. InputError on settings that

@@ -23,6 +23,9 @@ Teuchos::ParameterList timeIntegratorValidParameters();
 /// The most steps a run takes (Final Time / Time Step): the steps are counted in int.
 inline constexpr double kMaxSteps = 2147483647.0;
 
+/// Refuses (InputError naming `path`/Time Step) a run of more than kMaxSteps steps.
+void checkStepCount(double steps, const std::string& path);
+
 /// The settings every scheme shares.
 struct TimeSettings {
   std::string type;
