@@ -1,13 +1,16 @@
 # The model library (shared, so that every registered model's static registrar runs) and the
 # fracsim program.
 add_library(fracsim_core SHARED
+  app/command_line.cpp
   app/failure.cpp
   app/simulation.cpp
+  base/errors.cpp
   base/mpi.cpp
   base/parameters.cpp
   base/remote_node_values.cpp
   base/run_times.cpp
   base/stop_signals.cpp
+  geometry/cell_budget.cpp
   geometry/cell_lookup.cpp
   geometry/file_source.cpp
   geometry/geometry_source.cpp
@@ -31,6 +34,7 @@ add_library(fracsim_core SHARED
   loads/conditions.cpp
   loads/region.cpp
   loads/time_function.cpp
+  model/deck_text.cpp
   model/input_deck.cpp
   model/model.cpp
   parallel/contact_system.cpp

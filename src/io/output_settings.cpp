@@ -4,6 +4,12 @@
 #include "fracsim/base/parameters.hpp"
 #include "fracsim/loads/region.hpp"
 
+#include <cmath>
+#include <cstdio>
+#include <filesystem>
+#include <map>
+#include <sstream>
+
 namespace fracsim {
 
 Teuchos::ParameterList outputValidParameters() {
@@ -50,6 +56,74 @@ Teuchos::ParameterList outputValidParameters() {
            "sensors.csv: time and the columns of each sensor (one sublist per sensor, any name), "
            "a row at every tracked output step; no sensor, no file");
   return list;
+}
+
+std::string snapshotFileName(double time) {
+  char name[64];
+  std::snprintf(name, sizeof name, "cracks_%gus.png", time * 1e6);
+  return name;
+}
+
+void checkSnapshotTimes(const std::vector<double>& times, double finalTime,
+                        const std::string& path) {
+  const std::string where = path + "/Snapshot Times";
+  std::map<std::string, double> names;
+  for (std::size_t k = 0; k < times.size(); ++k) {
+    std::ostringstream time;
+    time.precision(10);
+    time << times[k];
+    if (times[k] > finalTime) {
+      std::ostringstream message;
+      message << where << ": entry " << k << ", " << time.str()
+              << " s, is past Time Integrator/Final Time, " << finalTime
+              << " s: no picture would be drawn";
+      throw InputError(message.str());
+    }
+    const std::string name = snapshotFileName(times[k]);
+    if (const auto [it, added] = names.emplace(name, times[k]); !added) {
+      std::ostringstream message;
+      message.precision(10);
+      message << where << ": " << it->second << " s and " << times[k] << " s give one picture, "
+              << name << ": make them differ by more";
+      throw InputError(message.str());
+    }
+  }
+}
+
+double estimatedOutputBytes(const OutputSettings& settings, double steps, int cells, int links) {
+  const double fieldOutputs = std::floor(steps / settings.interval) + 2; // step 0 and the last
+  const double trackedRows = std::floor(steps / settings.trackedInterval) + 2;
+  const double fields = fieldOutputs * (48.0 * cells + 32.0 * links);
+  const double energy = fieldOutputs * 10 * 16.0;
+  const double tracked =
+      trackedRows * (1 + 3.0 * static_cast<double>(settings.trackedNodes.size())) * 16.0;
+  const double pictures = 256.0e3 * static_cast<double>(settings.snapshotTimes.size());
+  return fields + energy + tracked + pictures;
+}
+
+void checkOutputFits(const OutputSettings& settings, double steps, int cells, int links,
+                     const std::string& path) {
+  namespace fs = std::filesystem;
+  fs::path folder = fs::absolute(settings.directory);
+  std::error_code error;
+  while (!fs::is_directory(folder, error) && folder.has_parent_path() &&
+         folder.parent_path() != folder)
+    folder = folder.parent_path();
+  const auto space = fs::space(folder, error);
+  if (error || space.capacity == 0)
+    return; // no file system to ask (or /proc): the writers report what fails
+  const double needed = estimatedOutputBytes(settings, steps, cells, links);
+  const double free = static_cast<double>(space.available);
+  if (needed > free) {
+    std::ostringstream message;
+    message.precision(3);
+    message << path << "/Interval: the run would write at least " << needed / 1.0e9 << " GB ("
+            << std::floor(steps / settings.interval) + 2 << " field outputs of " << cells
+            << " cells and " << links << " links, and its histories), more than the "
+            << free / 1.0e9 << " GB free in " << folder.string()
+            << ": write fields less often, or to another disk";
+    throw InputError(message.str());
+  }
 }
 
 OutputSettings readOutputSettings(const Teuchos::ParameterList& list, const Lattice& lattice,

@@ -370,6 +370,7 @@ struct NonlinearSolver::Impl {
   bool userStatusTests = false;
   Teuchos::ParameterList linearParameters;
   NewtonSettings settings;
+  std::string path; ///< the Time Integrator list, in messages
   Teuchos::RCP<LatticeModelEvaluator> model;
   /// One group for every solve: its Jacobian and the linear solver's set-up (KLU2's symbolic
   /// factorisation) carry over between iterations, steps and problems, until the graph grows.
@@ -385,7 +386,12 @@ struct NonlinearSolver::Impl {
       Teuchos::ParameterList printing = noxParameters.sublist("Printing");
       NOX::Utils utils(printing);
       Teuchos::ParameterList tests = statusTests;
-      return NOX::StatusTest::buildStatusTests(tests, utils);
+      try {
+        return NOX::StatusTest::buildStatusTests(tests, utils);
+      } catch (const std::exception& e) {
+        throw InputError(
+            path + "/Nonlinear Solver/Status Tests: NOX rejects it: " + teuchosMessage(e.what()));
+      }
     }
     auto converged = Teuchos::rcp(new NOX::StatusTest::Combo(NOX::StatusTest::Combo::OR));
     converged->addStatusTest(Teuchos::rcp(
@@ -407,7 +413,14 @@ struct NonlinearSolver::Impl {
     auto parameters = Teuchos::rcp(new Teuchos::ParameterList(noxParameters));
     parameters->sublist("Solver Options")
         .set<Teuchos::RCP<NOX::Observer>>("Observer", Teuchos::rcp(new ConvergenceHistory(report)));
-    auto solver = NOX::Solver::buildSolver(solved, statusTestsFor(*solved), parameters);
+    const auto tests = statusTestsFor(*solved);
+    // NOX reads its list here, and throws on a value it does not know (a Direction Method).
+    Teuchos::RCP<NOX::Solver::Generic> solver;
+    try {
+      solver = NOX::Solver::buildSolver(solved, tests, parameters);
+    } catch (const std::exception& e) {
+      throw InputError(path + "/Nonlinear Solver: NOX rejects it: " + teuchosMessage(e.what()));
+    }
     NOX::StatusTest::StatusType status = NOX::StatusTest::Unconverged;
     try {
       status = solver->solve();
@@ -438,6 +451,7 @@ NonlinearSolver::NonlinearSolver(LinkSystem& system, const Teuchos::ParameterLis
     : impl_(std::make_unique<Impl>(system)) {
   Impl& s = *impl_;
   s.settings = settings;
+  s.path = path;
   const int ranks = system.comm()->getSize();
   s.linearParameters =
       linear.numParams() > 0

@@ -79,6 +79,8 @@ public:
     stopFraction_ = list.get<double>("Stop Below Peak Fraction");
   }
 
+  double plannedSteps(const TimeSettings& /*time*/) const override { return steps_; }
+
   StepperTraits traits() const override {
     StepperTraits traits;
     traits.name = "Static";

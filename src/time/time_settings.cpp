@@ -66,6 +66,17 @@ TimeSettings readTimeSettings(const Teuchos::ParameterList& list, const std::str
   return settings;
 }
 
+void checkStepCount(double steps, const std::string& path) {
+  // The steps are counted in int: a count beyond it wrapped (Time Step 4e-13 over 1e-3 s ran one
+  // step), and one near it would run for years.
+  if (!(steps <= kMaxSteps)) {
+    std::ostringstream message;
+    message << path << "/Time Step: Final Time / Time Step is " << steps
+            << " steps, more than fracsim takes (" << kMaxSteps << ")";
+    throw InputError(message.str());
+  }
+}
+
 std::unique_ptr<Stepper> createStepper(const Teuchos::ParameterList& list) {
   auto stepper = Registry<Stepper>::instance().create(list.get<std::string>("Type"));
   stepper->readSettings(list);
