@@ -1,6 +1,9 @@
 #pragma once
 // A run writes into "<Directory>.running" and renames it to <Directory> only when it succeeds,
-// so that a failed run never changes an existing output directory.
+// so that a failed run never changes an existing output directory. fracsim deletes or replaces
+// only folders it made (they hold the marker file kResultsMarker), never the working directory
+// or one of its ancestors, and one run at a time writes into a Directory (a lock on
+// "<Directory>.lock").
 
 #include <mpi.h>
 
@@ -8,13 +11,23 @@
 
 namespace fracsim {
 
+/// The file fracsim writes into every results folder it makes; a folder without it (and not
+/// empty) is the user's, which fracsim neither empties nor replaces.
+inline constexpr const char* kResultsMarker = ".fracsim-results";
+
 /// The staging folder of one run's outputs, shared by all ranks of `comm`.
 class OutputDirectory {
 public:
-  /// Creates an empty staging folder beside `directory` (rank 0; a stale one from a killed run
-  /// is replaced). InputError naming `parameterPath` when it cannot be created.
-  OutputDirectory(const std::string& directory, const std::string& parameterPath, MPI_Comm comm);
-  /// Abandons the run unless commit() was called.
+  /// Takes the lock of `directory` and creates an empty staging folder beside it (rank 0).
+  /// InputError naming `parameterPath` when `directory` is the working directory or one of its
+  /// ancestors, when another run holds the lock, when `directory` or one of the folders a run
+  /// replaces (`.running`, `.previous`, `.failed`) is there and is not a results folder of
+  /// fracsim, or when the staging folder cannot be created. A stale staging folder (of a killed
+  /// run) is deleted, unless it is `source` (the folder a restart reads): then it is kept as
+  /// "<directory>.failed", and source() says so.
+  OutputDirectory(const std::string& directory, const std::string& parameterPath, MPI_Comm comm,
+                  const std::string& source = "");
+  /// Abandons the run unless commit() was called, and releases the lock.
   ~OutputDirectory();
   OutputDirectory(const OutputDirectory&) = delete;
   OutputDirectory& operator=(const OutputDirectory&) = delete;
@@ -26,15 +39,27 @@ public:
   void commit();
 
   /// Keeps the staging folder as "<directory>.failed" for inspection; `directory` is untouched.
+  /// While source() is "<directory>.failed" and not carried over (sourceCarriedOver), it stays,
+  /// and the staging folder is deleted instead.
   void abandon();
+
+  /// Says that the staging folder now holds what the run needed from source() (the checkpoint,
+  /// the histories up to it): from then on a failure may replace it.
+  void sourceCarriedOver() { sourceKept_ = false; }
 
   /// The final directory.
   const std::string& directory() const { return directory_; }
 
+  /// Where the folder `source` given at construction is now (itself, or "<directory>.failed").
+  const std::string& source() const { return source_; }
+
 private:
   std::string directory_;
   std::string staging_;
+  std::string source_;
   MPI_Comm comm_;
+  bool sourceKept_ = true; ///< a failure leaves source() as it is
+  int lock_ = -1;          ///< rank 0: the open, locked "<directory>.lock"
   bool open_ = true;
 };
 
