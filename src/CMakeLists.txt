@@ -19,6 +19,7 @@ add_library(fracsim_core SHARED
   geometry/regular_source.cpp
   geometry/voronoi_source.cpp
   io/checkpoint.cpp
+  io/deck_fingerprint.cpp
   io/crack_picture.cpp
   io/field_writer.cpp
   io/histories.cpp

@@ -7,6 +7,7 @@
 #include "fracsim/base/run_times.hpp"
 #include "fracsim/base/stop_signals.hpp"
 #include "fracsim/io/checkpoint.hpp"
+#include "fracsim/io/deck_fingerprint.hpp"
 #include "fracsim/io/field_writer.hpp"
 #include "fracsim/io/histories.hpp"
 #include "fracsim/io/output_directory.hpp"
@@ -32,8 +33,37 @@
 
 namespace fracsim {
 
+namespace {
+
+/// Refuses a checkpoint that does not belong to this deck: another lattice, another scheme, or
+/// another list of those that define the state (its fingerprint).
+void checkRestart(const Checkpoint& restart, const Model& model,
+                  const std::vector<ListFingerprint>& fingerprint, const std::string& path) {
+  if (restart.numNodes != model.lattice.numNodes() || restart.numLinks != model.lattice.numLinks())
+    throw InputError("--restart: the checkpoint '" + path + "' holds " +
+                     std::to_string(restart.numNodes) + " cells and " +
+                     std::to_string(restart.numLinks) + " links; the deck's lattice has " +
+                     std::to_string(model.lattice.numNodes()) + " and " +
+                     std::to_string(model.lattice.numLinks()));
+  if (restart.scheme != model.time.type)
+    throw InputError("--restart: the checkpoint '" + path + "' was written by a " +
+                     restart.scheme + " run; the deck's Time Integrator/Type is " +
+                     model.time.type);
+  const auto differing = differingLists(restart.deckFingerprint, fingerprint);
+  if (!differing.empty()) {
+    std::string lists;
+    for (std::size_t k = 0; k < differing.size(); ++k)
+      lists += (k == 0 ? "" : k + 1 == differing.size() ? " and " : ", ") + differing[k];
+    throw InputError("--restart: the checkpoint '" + path + "' was written under another " +
+                     lists + " than this deck's (a restart may change Output only)");
+  }
+}
+
+} // namespace
+
 int runDeck(const std::string& deckPath, MPI_Comm comm, std::ostream& log,
-            std::ostream* progressStream, bool inPlace, const std::string& restartPath) {
+            std::ostream* progressStream, bool inPlace, const std::string& restartPath,
+            FailureAgreement* agreement) {
   const bool root = rankOf(comm) == 0;
   RunTimes times;
   times.start(RunTimes::SetUp);
@@ -46,65 +76,75 @@ int runDeck(const std::string& deckPath, MPI_Comm comm, std::ostream& log,
         << model.lattice.numLinks() << " links (" << model.geometryType << " geometry, built in "
         << setUpSeconds << " s)\n";
 
-  // Every dynamic scheme writes checkpoints; a restart must fit the deck's scheme and lattice.
+  // Every dynamic scheme writes checkpoints; a restart must fit the deck's scheme, lattice and
+  // the lists that define the state. It is read whole before any folder is touched.
   Stepper& stepper = *model.stepper;
   const bool restartable = stepper.traits().restartable;
   if (model.output.checkpointInterval > 0 && !restartable)
     throw InputError(kDeckRoot + "/Output/Checkpoint Interval: the " + model.time.type +
                      " scheme writes no checkpoints (its load steps are written whole)");
+  const auto fingerprint = deckFingerprint(model.deck);
   std::unique_ptr<Checkpoint> restart;
+  std::string restartFolder;
   if (!restartPath.empty()) {
     if (!restartable)
       throw InputError("--restart: " + model.time.type + " runs do not restart; the deck's " +
                        "Time Integrator/Type is " + model.time.type);
     restart = std::make_unique<Checkpoint>(readCheckpoint(restartPath));
-    if (restart->numNodes != model.lattice.numNodes() ||
-        restart->numLinks != model.lattice.numLinks())
-      throw InputError("--restart: the checkpoint '" + restartPath + "' holds " +
-                       std::to_string(restart->numNodes) + " cells and " +
-                       std::to_string(restart->numLinks) + " links; the deck's lattice has " +
-                       std::to_string(model.lattice.numNodes()) + " and " +
-                       std::to_string(model.lattice.numLinks()));
-    if (restart->scheme != model.time.type)
-      throw InputError("--restart: the checkpoint '" + restartPath + "' was written by a " +
-                       restart->scheme + " run; the deck's Time Integrator/Type is " +
-                       model.time.type);
+    checkRestart(*restart, model, fingerprint, restartPath);
+    restartFolder = std::filesystem::path(restartPath).parent_path().string();
+    if (restartFolder.empty())
+      restartFolder = ".";
   }
 
+  // The folder is taken (locked, checked) before the lattice is partitioned; a restart from a
+  // killed run's staging folder finds its checkpoint in DIR.failed then (directory.source()).
+  OutputDirectory directory(model.output.directory, kDeckRoot + "/Output/Directory", comm,
+                            restartFolder);
   const auto teuchosComm = Teuchos::rcp(new Teuchos::MpiComm<int>(comm));
   const auto owner = coordinateBisection(model.lattice, teuchosComm->getSize());
   LinkSystem system(model.lattice, model.material, owner, teuchosComm);
   system.setRunTimes(&times);
   system.enableContact(model.contact, model.fracture.enabled);
 
-  OutputDirectory directory(model.output.directory, kDeckRoot + "/Output/Directory", comm);
   if (root)
     writeDeckFile(model.deck, directory.file("deck.xml"));
   RunOutput output(model.lattice, model.output, directory, system.ownedNodes(), system.ownedLinks(),
                    comm);
   output.setRunTimes(&times);
-  if (restart) {
-    const std::string previous = std::filesystem::path(restartPath).parent_path().string();
-    output.continueFrom(previous.empty() ? "." : previous, restart->step, restart->time,
-                        model.output.interval * restart->dt,
-                        model.output.trackedInterval * restart->dt);
-    // The checkpoint goes with the run: if this one fails too, its DIR.failed (which may be the
-    // folder the checkpoint came from) still holds it.
-    if (root)
-      std::filesystem::copy_file(restartPath, output.path("checkpoint.h5"),
-                                 std::filesystem::copy_options::overwrite_existing);
-  }
   FractureState fracture(model.fracture, model.lattice, system);
   Progress progress(root ? progressStream : nullptr, inPlace);
-  RunContext run{model.time, model.lattice, model.conditions, model.output, system, output,
-                 fracture,   log,           progress,         restart.get()};
-  times.stop();
-  TimeLoop(run, stepper).run();
-  output.finish(fracture.broken(), fracture.breakTime());
-  if (root && fracture.enabled())
-    log << "fracsim: " << std::count(fracture.broken().begin(), fracture.broken().end(), 1)
-        << " of " << model.lattice.numLinks() << " links broke\n";
-  directory.commit();
+  try {
+    if (restart) {
+      output.continueFrom(directory.source(), restart->step, restart->time,
+                          model.output.interval * restart->dt,
+                          model.output.trackedInterval * restart->dt);
+      // The checkpoint goes with the run: if this one fails too, its DIR.failed (which may be
+      // the folder the checkpoint came from) still holds it.
+      if (root)
+        std::filesystem::copy_file(
+            std::filesystem::path(directory.source()) /
+                std::filesystem::path(restartPath).filename(),
+            output.path("checkpoint.h5"), std::filesystem::copy_options::overwrite_existing);
+      directory.sourceCarriedOver();
+    }
+    RunContext run{model.time, model.lattice, model.conditions, model.output,
+                   system,     output,        fracture,         log,
+                   progress,   restart.get(), fingerprint};
+    times.stop();
+    TimeLoop(run, stepper).run();
+    output.finish(fracture.broken(), fracture.breakTime());
+    if (root && fracture.enabled())
+      log << "fracsim: " << std::count(fracture.broken().begin(), fracture.broken().end(), 1)
+          << " of " << model.lattice.numLinks() << " links broke\n";
+    directory.commit();
+  } catch (...) {
+    // Undoing the run is collective (every rank closes fields.h5): first the ranks agree that
+    // they all failed; a rank that failed alone (its disk full) ends the run here instead.
+    if (agreement != nullptr)
+      agreement->settle();
+    throw;
+  }
   if (root)
     log << "fracsim: wrote the results to " << directory.directory() << "/\n";
   times.report(log, comm, model.lattice.numLinks(), progress.stepsTaken());
@@ -163,32 +203,20 @@ int runCommandLine(int argc, char* argv[], std::ostream& out, std::ostream& err)
     return comm;
   }();
   // One message from rank 0 when every rank failed alike; otherwise the failing rank names
-  // itself and takes the others down, which would wait for it in their next collective call.
-  auto fail = [&](int exitStatus, const std::string& kind, const char* what) {
-    if (everyRankFailed(failureComm, kFailureAgreementSeconds)) {
-      if (root)
-        err << "fracsim: " << kind << (kind.empty() ? "" : ": ") << what << "\n";
-      return exitStatus;
-    }
-    err << "fracsim: " << (kind.empty() ? "stopped" : kind) << " on rank " << rankOf(MPI_COMM_WORLD)
-        << " alone: " << what << "\n"
-        << std::flush;
-    MPI_Abort(MPI_COMM_WORLD, exitStatus);
-    return exitStatus;
-  };
+  // itself and takes the others down (FailureAgreement).
+  FailureAgreement agreement(failureComm, err);
   try {
     return runDeck(deckPath, MPI_COMM_WORLD, out, quiet ? nullptr : &std::cerr,
-                   isatty(fileno(stderr)) != 0, restartPath);
-  } catch (const InputError& e) {
-    return fail(1, "error", e.what());
-  } catch (const SolutionError& e) {
-    return fail(4, "the run failed", e.what());
-  } catch (const Interrupted& e) {
-    if (root)
+                   isatty(fileno(stderr)) != 0, restartPath, &agreement);
+  } catch (...) {
+    const Failure failure = currentFailure();
+    if (root && failure.kind.empty())
       err << "\n";
-    return fail(128 + e.signal(), "", e.what());
-  } catch (const std::exception& e) {
-    return fail(3, "internal error", e.what());
+    const int exitStatus = agreement.settle();
+    if (root)
+      err << "fracsim: " << failure.kind << (failure.kind.empty() ? "" : ": ") << failure.what
+          << "\n";
+    return exitStatus;
   }
 }
 

@@ -1,9 +1,11 @@
 #include "fracsim/io/checkpoint.hpp"
 
 #include "fracsim/base/errors.hpp"
+#include "fracsim/base/fnv1a.hpp"
 
 #include <hdf5.h>
 
+#include <algorithm>
 #include <cstdio>
 #include <filesystem>
 
@@ -11,12 +13,32 @@ namespace fracsim {
 
 namespace {
 
-void writeArray(hid_t file, const char* name, hid_t type, const void* data, std::size_t count) {
+/// The attribute of every dataset that holds the FNV-1a hash of its values.
+constexpr const char* kChecksum = "fnv1a64";
+
+/// The checksum of `count` values of type T at `data` (bytes, doubles or 64-bit integers).
+template <class T> std::uint64_t checksumOf(const T* data, std::size_t count) {
+  Fnv1a hash;
+  hash.addValues(data, count);
+  return hash.value();
+}
+
+/// Writes the dataset `name` with its checksum attribute.
+template <class T>
+void writeArray(hid_t file, const char* name, hid_t type, const T* data, std::size_t count) {
   const hsize_t size = count;
   const hid_t space = H5Screate_simple(1, &size, nullptr);
   const hid_t set = H5Dcreate2(file, name, type, space, H5P_DEFAULT, H5P_DEFAULT, H5P_DEFAULT);
   if (set < 0 || (count > 0 && H5Dwrite(set, type, H5S_ALL, H5S_ALL, H5P_DEFAULT, data) < 0))
     throw std::runtime_error(std::string("checkpoint: cannot write ") + name);
+  const std::uint64_t checksum = checksumOf(data, count);
+  const hid_t scalar = H5Screate(H5S_SCALAR);
+  const hid_t attribute =
+      H5Acreate2(set, kChecksum, H5T_STD_U64LE, scalar, H5P_DEFAULT, H5P_DEFAULT);
+  if (attribute < 0 || H5Awrite(attribute, H5T_NATIVE_UINT64, &checksum) < 0)
+    throw std::runtime_error(std::string("checkpoint: cannot write the checksum of ") + name);
+  H5Aclose(attribute);
+  H5Sclose(scalar);
   H5Dclose(set);
   H5Sclose(space);
 }
@@ -29,13 +51,29 @@ template <class T>
 std::vector<T> readArray(hid_t file, const char* name, hid_t type, const std::string& path) {
   const hid_t set = H5Dopen2(file, name, H5P_DEFAULT);
   if (set < 0)
-    throw InputError("checkpoint '" + path + "': no dataset " + name);
+    throw InputError("--restart: the checkpoint '" + path + "' has no dataset " + name);
   const hid_t space = H5Dget_space(set);
   std::vector<T> values(static_cast<std::size_t>(H5Sget_simple_extent_npoints(space)));
-  if (!values.empty() && H5Dread(set, type, H5S_ALL, H5S_ALL, H5P_DEFAULT, values.data()) < 0)
-    throw InputError("checkpoint '" + path + "': cannot read " + name);
   H5Sclose(space);
+  const bool read =
+      values.empty() || H5Dread(set, type, H5S_ALL, H5S_ALL, H5P_DEFAULT, values.data()) >= 0;
+  std::uint64_t checksum = 0;
+  const bool summed = H5Aexists(set, kChecksum) > 0;
+  if (summed) {
+    const hid_t attribute = H5Aopen(set, kChecksum, H5P_DEFAULT);
+    if (attribute < 0 || H5Aread(attribute, H5T_NATIVE_UINT64, &checksum) < 0)
+      checksum = ~checksumOf(values.data(), values.size());
+    H5Aclose(attribute);
+  }
   H5Dclose(set);
+  if (!read)
+    throw InputError("--restart: the checkpoint '" + path + "': cannot read " + name);
+  if (!summed)
+    throw InputError("--restart: the checkpoint '" + path + "' carries no checksum of " + name +
+                     " (an earlier fracsim wrote it): it cannot be verified");
+  if (checksum != checksumOf(values.data(), values.size()))
+    throw InputError("--restart: the checkpoint '" + path + "' is damaged: " + name +
+                     " does not match the checksum it carries");
   return values;
 }
 
@@ -93,7 +131,17 @@ void writeCheckpoint(const std::string& path, const Checkpoint& c) {
   writeArray(file, "contact_slips", H5T_NATIVE_DOUBLE, c.slips.data(), c.slips.size());
   writeScalar(file, "contact_potential", c.contactPotential);
   writeScalar(file, "contact_dissipated", c.contactDissipated);
-  H5Fclose(file);
+  std::string lists;
+  std::vector<std::uint64_t> fingerprints;
+  for (const auto& [list, fingerprint] : c.deckFingerprint) {
+    lists += list + "\n";
+    fingerprints.push_back(fingerprint);
+  }
+  writeArray(file, "deck_lists", H5T_NATIVE_CHAR, lists.data(), lists.size());
+  writeArray(file, "deck_fingerprints", H5T_NATIVE_UINT64, fingerprints.data(),
+             fingerprints.size());
+  if (H5Fclose(file) < 0)
+    throw std::runtime_error("cannot write the checkpoint '" + temporary + "'");
   std::filesystem::rename(temporary, path);
 }
 
@@ -139,6 +187,19 @@ Checkpoint readCheckpoint(const std::string& path) {
     c.slips = readArray<double>(file, "contact_slips", H5T_NATIVE_DOUBLE, path);
     c.contactPotential = readScalar(file, "contact_potential", path);
     c.contactDissipated = readScalar(file, "contact_dissipated", path);
+    const auto lists = readArray<char>(file, "deck_lists", H5T_NATIVE_CHAR, path);
+    const auto fingerprints =
+        readArray<std::uint64_t>(file, "deck_fingerprints", H5T_NATIVE_UINT64, path);
+    std::size_t start = 0;
+    for (const std::uint64_t fingerprint : fingerprints) {
+      const auto end = std::find(lists.begin() + static_cast<std::ptrdiff_t>(start), lists.end(),
+                                 '\n');
+      if (end == lists.end())
+        throw InputError("--restart: the checkpoint '" + path + "' is inconsistent");
+      c.deckFingerprint.emplace_back(
+          std::string(lists.begin() + static_cast<std::ptrdiff_t>(start), end), fingerprint);
+      start = static_cast<std::size_t>(end - lists.begin()) + 1;
+    }
   } catch (...) {
     H5Fclose(file);
     throw;

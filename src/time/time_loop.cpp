@@ -202,6 +202,7 @@ void TimeLoop::writeCheckpoint(int step, double t) const {
   checkpoint.dt = plan_.dt;
   checkpoint.numNodes = run_.lattice.numNodes();
   checkpoint.numLinks = run_.lattice.numLinks();
+  checkpoint.deckFingerprint = run_.deckFingerprint;
   checkpoint.displacement = system.gatherGlobal(state_.displacement);
   checkpoint.linkBroken = run_.fracture.broken();
   checkpoint.breakTime = run_.fracture.breakTime();

@@ -5,6 +5,9 @@
 
 #include <mpi.h>
 
+#include <iosfwd>
+#include <string>
+
 namespace fracsim {
 
 /// How long the ranks that fail alike wait for each other [s]: they throw at the same step of
@@ -15,5 +18,36 @@ inline constexpr double kFailureAgreementSeconds = 10.0;
 /// rank that fails calls it once). `comm` must serve this call alone: a duplicate of the run's
 /// communicator, so that it cannot match a collective call of the ranks that did not fail.
 bool everyRankFailed(MPI_Comm comm, double timeoutSeconds);
+
+/// What the exception being handled means for the program (call it in a catch block): its exit
+/// status, the kind of failure that opens its message ("error", "the run failed", "internal
+/// error"; empty for a stop by a signal) and the message.
+struct Failure {
+  int status = 3;
+  std::string kind;
+  std::string what;
+};
+Failure currentFailure();
+
+/// The failure agreement of one run: the first rank that fails waits for the others
+/// (everyRankFailed); when they all fail alike the run ends with one message; when it fails
+/// alone it names itself and takes the run down, as the others would wait for it in their next
+/// collective call. It must come before anything collective that a failure undoes (closing
+/// fields.h5 is collective), so the wiring settles a failure before it unwinds the run.
+class FailureAgreement {
+public:
+  /// `comm` serves the agreement alone (a duplicate of the run's communicator); a rank that
+  /// fails alone writes its message on `err`.
+  FailureAgreement(MPI_Comm comm, std::ostream& err) : comm_(comm), err_(err) {}
+
+  /// In a catch block: agrees on the failure being handled (once; later calls return at once)
+  /// and returns its exit status. Does not return on a rank that failed alone (MPI_Abort).
+  int settle();
+
+private:
+  MPI_Comm comm_;
+  std::ostream& err_;
+  bool agreed_ = false;
+};
 
 } // namespace fracsim

@@ -3,6 +3,8 @@
 // restart on another number of ranks), in an HDF5 file written atomically (a temporary file, then a
 // rename). `fracsim --restart=FILE` continues from one.
 
+#include "fracsim/io/deck_fingerprint.hpp"
+
 #include <cstdint>
 #include <string>
 #include <vector>
@@ -34,13 +36,16 @@ struct Checkpoint {
   std::vector<std::uint64_t> slipPairs; ///< contact pairs with a committed friction slip
   std::vector<double> slips;            ///< their slips [m]
   double contactPotential = 0.0, contactDissipated = 0.0; ///< committed contact energies [J]
+  std::vector<ListFingerprint> deckFingerprint; ///< of the deck that wrote it (deckFingerprint)
 };
 
 /// Writes `checkpoint` to `path` (one process: rank 0), through `path`.tmp and a rename, so
-/// that a crash while writing leaves the previous checkpoint whole.
+/// that a crash while writing leaves the previous checkpoint whole. Every dataset carries the
+/// FNV-1a checksum of its values (an attribute "fnv1a64").
 void writeCheckpoint(const std::string& path, const Checkpoint& checkpoint);
 
-/// Reads a checkpoint; InputError naming the file when it cannot be read or is not one.
+/// Reads a checkpoint; InputError naming the file when it cannot be read or is not one, and
+/// naming the dataset when its values do not match its checksum (or it carries none).
 Checkpoint readCheckpoint(const std::string& path);
 
 /// `vector` of `checkpoint` (named `name` in the file), which the restarting scheme needs;

@@ -2,6 +2,7 @@
 // What a run's time loop and its stepper work on: the resolved parts of the deck, the link
 // system, the outputs, and the state the steps advance.
 
+#include "fracsim/io/deck_fingerprint.hpp"
 #include "fracsim/io/histories.hpp"
 #include "fracsim/parallel/tpetra_types.hpp"
 
@@ -32,6 +33,8 @@ struct RunContext {
   std::ostream& log;                   ///< what the run does, line by line (rank 0 writes)
   Progress& progress;                  ///< steps taken, on standard error
   const Checkpoint* restart = nullptr; ///< the state to continue from (--restart), or null
+  /// What in the deck defines the state, written into every checkpoint (deckFingerprint).
+  std::vector<ListFingerprint> deckFingerprint;
 };
 
 /// The state of the owned dofs that every scheme advances and the time loop writes, checks and
