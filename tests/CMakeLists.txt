@@ -83,6 +83,28 @@ add_test(NAME cli_two_ranks
                  -DWORK=${CMAKE_CURRENT_BINARY_DIR}/two_ranks
                  -P ${CMAKE_CURRENT_SOURCE_DIR}/cli_two_ranks.cmake)
 set_tests_properties(cli_two_ranks PROPERTIES PROCESSORS 2)
+# Reliability under hostile use (issue 23): only fracsim's own results folders are replaced, one
+# run at a time; checkpoints are verified and fit their deck; a rank failing alone ends the run.
+add_test(NAME cli_results_folders
+         COMMAND ${CMAKE_COMMAND} -DFRACSIM=$<TARGET_FILE:fracsim>
+                 -DDECK=${CMAKE_CURRENT_SOURCE_DIR}/data/small_deck.xml
+                 -DLONG_DECK=${PROJECT_SOURCE_DIR}/inputs/impulse_elastic.xml
+                 -DWORK=${CMAKE_CURRENT_BINARY_DIR}/results_folders
+                 -P ${CMAKE_CURRENT_SOURCE_DIR}/cli_results_folders.cmake)
+add_executable(flip_dataset_byte flip_dataset_byte.cpp)
+target_link_libraries(flip_dataset_byte PRIVATE HDF5::HDF5)
+add_test(NAME cli_checkpoints
+         COMMAND ${CMAKE_COMMAND} -DFRACSIM=$<TARGET_FILE:fracsim>
+                 -DFLIP=$<TARGET_FILE:flip_dataset_byte>
+                 -DDECK=${CMAKE_CURRENT_SOURCE_DIR}/data/small_deck.xml
+                 -DWORK=${CMAKE_CURRENT_BINARY_DIR}/checkpoints
+                 -P ${CMAKE_CURRENT_SOURCE_DIR}/cli_checkpoints.cmake)
+add_test(NAME cli_one_rank_fails
+         COMMAND ${CMAKE_COMMAND} -DFRACSIM=$<TARGET_FILE:fracsim> -DMPIEXEC=${MPIEXEC_EXECUTABLE}
+                 -DDECK=${CMAKE_CURRENT_SOURCE_DIR}/data/small_deck.xml
+                 -DWORK=${CMAKE_CURRENT_BINARY_DIR}/one_rank_fails
+                 -P ${CMAKE_CURRENT_SOURCE_DIR}/cli_one_rank_fails.cmake)
+set_tests_properties(cli_one_rank_fails PROPERTIES PROCESSORS 2 TIMEOUT 120)
 
 # ParaView is not a build dependency; where it is installed, check that it reads our files.
 find_program(PVPYTHON pvpython)
