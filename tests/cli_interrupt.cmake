@@ -5,6 +5,7 @@ cmake_minimum_required(VERSION 3.21)
 file(REMOVE_RECURSE "${WORK}")
 file(MAKE_DIRECTORY "${WORK}/results/impulse_elastic")
 file(WRITE "${WORK}/results/impulse_elastic/earlier.txt" "an earlier run's results\n")
+file(WRITE "${WORK}/results/impulse_elastic/.fracsim-results" "") # fracsim made it
 execute_process(COMMAND timeout --preserve-status -s TERM 3 "${FRACSIM}" "--xml=${DECK}" --quiet
                 WORKING_DIRECTORY "${WORK}" RESULT_VARIABLE status OUTPUT_VARIABLE out
                 ERROR_VARIABLE err)

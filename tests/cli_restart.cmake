@@ -130,13 +130,13 @@ else()
   if(NOT status EQUAL 143 OR NOT err MATCHES "go on with --restart=${results}.failed/checkpoint.h5")
     message(FATAL_ERROR "exit ${status}, no restart hint: ${err}")
   endif()
-  # A restart that fails (here: a deck with another Final Time) loses nothing: the checkpoint is
-  # still in DIR.failed.
+  # A restart that is refused (here: a deck with another Final Time, so another Time Integrator
+  # list) loses nothing: the checkpoint is still in DIR.failed.
   string(REGEX REPLACE "(name=\"Final Time\" type=\"double\" value=\")([^\"]+)\""
          "\\11\\2\"" longer "${deck}") # a 1 before the Final Time: more steps
   file(WRITE "${WORK}/longer.xml" "${longer}")
   run("${FRACSIM}" --xml=longer.xml --quiet --restart=${results}.failed/checkpoint.h5)
-  if(NOT status EQUAL 1 OR NOT err MATCHES "--restart: the checkpoint belongs to a run of [0-9]+ steps of [-+.e0-9]+ s; this deck gives [0-9]+ steps"
+  if(NOT status EQUAL 1 OR NOT err MATCHES "--restart: the checkpoint '${results}.failed/checkpoint.h5' was written under another Time Integrator than this deck's"
      OR NOT EXISTS "${WORK}/${results}.failed/checkpoint.h5")
     message(FATAL_ERROR "a restart with another number of steps: exit ${status}, ${err}")
   endif()

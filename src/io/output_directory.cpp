@@ -142,7 +142,7 @@ OutputDirectory::OutputDirectory(const std::string& directory, const std::string
     const fs::path parent = fs::path(directory_).parent_path();
     if (problem.empty() && !parent.empty() && !fs::is_directory(parent, error) &&
         (!fs::create_directories(parent, error) || error))
-      problem = "cannot create '" + parent.string() + "': " + error.message();
+      problem = "cannot create '" + staging_ + "': " + error.message();
     if (problem.empty())
       lock_ = takeLock(directory_ + ".lock", directory_, problem);
     const std::string failed = directory_ + ".failed";
