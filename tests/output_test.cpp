@@ -2,6 +2,7 @@
 // fields.xdmf points at it, CSV headers are the contract's, and the staging folder protects earlier
 // results.
 
+#include "fracsim/base/errors.hpp"
 #include "fracsim/base/run_times.hpp"
 #include "fracsim/geometry/tessellation.hpp"
 #include "fracsim/io/crack_picture.hpp"
@@ -387,6 +388,37 @@ TEST(OutputDirectory, CommitReplacesAndAbandonKeepsTheEarlierResults) {
   EXPECT_THROW(
       OutputDirectory("/proc/forbidden/results", "fracsim/Output/Directory", MPI_COMM_WORLD),
       std::runtime_error);
+}
+
+TEST(OutputDirectory, ReplacesOnlyItsOwnFoldersOneRunAtATime) {
+  const fs::path dir = scratch("own_folders");
+  const std::string results = (dir / "results").string();
+  {
+    OutputDirectory first(results, "fracsim/Output/Directory", MPI_COMM_WORLD);
+    // The lock is the open file's: a second run (here in the same process) is refused.
+    EXPECT_THROW(OutputDirectory(results, "fracsim/Output/Directory", MPI_COMM_WORLD),
+                 fracsim::InputError);
+    first.commit();
+  }
+  MPI_Barrier(MPI_COMM_WORLD);
+  if (rank() == 0) {
+    EXPECT_TRUE(fs::is_regular_file(fs::path(results) / fracsim::kResultsMarker));
+    EXPECT_FALSE(fs::exists(results + ".lock"));
+    fs::create_directories(dir / "mine");
+    std::ofstream(dir / "mine" / "notes.txt") << "mine";
+  }
+  MPI_Barrier(MPI_COMM_WORLD);
+  // Its own folder is replaced; the user's is not, nor the working directory.
+  OutputDirectory(results, "fracsim/Output/Directory", MPI_COMM_WORLD).commit();
+  EXPECT_THROW(OutputDirectory((dir / "mine").string(), "fracsim/Output/Directory", MPI_COMM_WORLD),
+               fracsim::InputError);
+  EXPECT_THROW(OutputDirectory(".", "fracsim/Output/Directory", MPI_COMM_WORLD),
+               fracsim::InputError);
+  MPI_Barrier(MPI_COMM_WORLD);
+  if (rank() == 0) {
+    EXPECT_TRUE(fs::exists(dir / "mine" / "notes.txt"));
+    EXPECT_FALSE(fs::exists(dir / "mine.running"));
+  }
 }
 
 TEST(CrackPictures, DrawnAtTheSnapshotTimesAsPngFiles) {
