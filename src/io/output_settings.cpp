@@ -10,7 +10,9 @@ Teuchos::ParameterList outputValidParameters() {
   Teuchos::ParameterList list("Output");
   list.set("Directory", std::string("results"),
            "Results folder, relative to the working directory; a run writes into the "
-           "sibling folder DIRECTORY.running and replaces DIRECTORY by it only when it succeeds");
+           "sibling folder DIRECTORY.running and replaces DIRECTORY by it only when it succeeds; "
+           "it replaces only a folder it made (it holds .fracsim-results) or an empty one, and "
+           "one run at a time (DIRECTORY.lock)");
   declareInt(list, "Interval", 100, "Steps between two field outputs (and energy/tracked rows)",
              closed(1, 2.0e9));
   declareInt(list, "Tracked Interval", 0,
