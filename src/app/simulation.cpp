@@ -46,16 +46,15 @@ void checkRestart(const Checkpoint& restart, const Model& model,
                      std::to_string(model.lattice.numNodes()) + " and " +
                      std::to_string(model.lattice.numLinks()));
   if (restart.scheme != model.time.type)
-    throw InputError("--restart: the checkpoint '" + path + "' was written by a " +
-                     restart.scheme + " run; the deck's Time Integrator/Type is " +
-                     model.time.type);
+    throw InputError("--restart: the checkpoint '" + path + "' was written by a " + restart.scheme +
+                     " run; the deck's Time Integrator/Type is " + model.time.type);
   const auto differing = differingLists(restart.deckFingerprint, fingerprint);
   if (!differing.empty()) {
     std::string lists;
     for (std::size_t k = 0; k < differing.size(); ++k)
       lists += (k == 0 ? "" : k + 1 == differing.size() ? " and " : ", ") + differing[k];
-    throw InputError("--restart: the checkpoint '" + path + "' was written under another " +
-                     lists + " than this deck's (a restart may change Output only)");
+    throw InputError("--restart: the checkpoint '" + path + "' was written under another " + lists +
+                     " than this deck's (a restart may change Output only)");
   }
 }
 
@@ -122,15 +121,14 @@ int runDeck(const std::string& deckPath, MPI_Comm comm, std::ostream& log,
       // The checkpoint goes with the run: if this one fails too, its DIR.failed (which may be
       // the folder the checkpoint came from) still holds it.
       if (root)
-        std::filesystem::copy_file(
-            std::filesystem::path(directory.source()) /
-                std::filesystem::path(restartPath).filename(),
-            output.path("checkpoint.h5"), std::filesystem::copy_options::overwrite_existing);
+        std::filesystem::copy_file(std::filesystem::path(directory.source()) /
+                                       std::filesystem::path(restartPath).filename(),
+                                   output.path("checkpoint.h5"),
+                                   std::filesystem::copy_options::overwrite_existing);
       directory.sourceCarriedOver();
     }
-    RunContext run{model.time, model.lattice, model.conditions, model.output,
-                   system,     output,        fracture,         log,
-                   progress,   restart.get(), fingerprint};
+    RunContext run{model.time, model.lattice, model.conditions, model.output,  system,     output,
+                   fracture,   log,           progress,         restart.get(), fingerprint};
     times.stop();
     TimeLoop(run, stepper).run();
     output.finish(fracture.broken(), fracture.breakTime());

@@ -192,8 +192,8 @@ Checkpoint readCheckpoint(const std::string& path) {
         readArray<std::uint64_t>(file, "deck_fingerprints", H5T_NATIVE_UINT64, path);
     std::size_t start = 0;
     for (const std::uint64_t fingerprint : fingerprints) {
-      const auto end = std::find(lists.begin() + static_cast<std::ptrdiff_t>(start), lists.end(),
-                                 '\n');
+      const auto end =
+          std::find(lists.begin() + static_cast<std::ptrdiff_t>(start), lists.end(), '\n');
       if (end == lists.end())
         throw InputError("--restart: the checkpoint '" + path + "' is inconsistent");
       c.deckFingerprint.emplace_back(

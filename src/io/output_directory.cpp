@@ -212,8 +212,8 @@ void OutputDirectory::commit() {
         fs::remove_all(previous, error);
     }
     if (!problem.empty())
-      problem = "cannot move the results from '" + staging_ + "' to '" + directory_ +
-                "': " + problem;
+      problem =
+          "cannot move the results from '" + staging_ + "' to '" + directory_ + "': " + problem;
   }
   open_ = false;
   shareOutcome(comm_, problem);
