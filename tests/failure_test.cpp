@@ -1,6 +1,5 @@
 // everyRankFailed: the ranks that fail alike agree at once; a rank that fails alone learns it
-// within the timeout (and the program then takes the others down; checked by hand, see
-// docs/running.md).
+// within the timeout (and the program then takes the others down: ctest cli_one_rank_fails).
 
 #include "fracsim/app/failure.hpp"
 

@@ -77,9 +77,11 @@ TEST(StaticDeck, CantileverTipMatchesTheElastica) {
   const auto energy = lastRow(results / "energy.csv");
   EXPECT_NEAR(energy[2], energy[4], 0.02 * energy[4]); // stored vs external work (trapezoid)
 
-  // The same deck alone on every rank gives the same tip as the distributed run.
+  // The same deck alone on every rank gives the same tip as the distributed run (in a folder of
+  // its own per rank count too: ctest runs the 1- and 2-rank tests at the same time).
   const fs::path alone =
-      fs::temp_directory_path() / ("fracsim_static_alone_" + std::to_string(rank(MPI_COMM_WORLD)));
+      fs::temp_directory_path() / ("fracsim_static_alone_np" + std::to_string(size) + "_" +
+                                   std::to_string(rank(MPI_COMM_WORLD)));
   ASSERT_EQ(runIn(alone, kDeck, MPI_COMM_SELF), 0);
   const auto reference = lastRow(alone / "results" / "cantilever" / "tracked.csv");
   for (int d = 2; d < 5; ++d)
