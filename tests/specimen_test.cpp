@@ -346,9 +346,10 @@ TEST(SpecimenDecks, DoubleEdgeNotchedPlateCracksFirstAtANotchTip) {
     const double right = std::hypot(breaks[k].x - 0.175, breaks[k].y - 0.1);
     const bool atTip = std::min(left, right) < 0.02;
     atTips += atTip ? 1 : 0;
-    if (k == 0)
+    if (k == 0) {
       EXPECT_LT(std::min(left, right), 0.008)
           << "the first break at (" << breaks[k].x << ", " << breaks[k].y << ")";
+    }
   }
   EXPECT_GE(atTips, 9);
 }
