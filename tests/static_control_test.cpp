@@ -1,7 +1,7 @@
 // Quasi-static control (docs/model.md, "Quasi-static control"): a load factor on every load and
 // prescribed displacement, found by each step with a sensor target or an arc length. Checked
-// against Load control on an elastic bar (to the solver's tolerance), against a chain with one weak link whose snap-back is
-// worked out by hand, and on the decks it must refuse.
+// against Load control on an elastic bar (to the solver's tolerance), against a chain with one weak
+// link whose snap-back is worked out by hand, and on the decks it must refuse.
 
 #include "test_support.hpp"
 
