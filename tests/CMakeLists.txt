@@ -102,7 +102,7 @@ add_test(NAME cli_results_folders
                  -DWORK=${CMAKE_CURRENT_BINARY_DIR}/results_folders
                  -P ${CMAKE_CURRENT_SOURCE_DIR}/cli_results_folders.cmake)
 add_executable(flip_dataset_byte flip_dataset_byte.cpp)
-target_link_libraries(flip_dataset_byte PRIVATE HDF5::HDF5)
+target_link_libraries(flip_dataset_byte PRIVATE HDF5::HDF5 MPI::MPI_C)
 add_test(NAME cli_checkpoints
          COMMAND ${CMAKE_COMMAND} -DFRACSIM=$<TARGET_FILE:fracsim>
                  -DFLIP=$<TARGET_FILE:flip_dataset_byte>
