@@ -81,6 +81,12 @@ add_library(fracsim_tessellation OBJECT geometry/material_polygon.cpp
 set_target_properties(fracsim_tessellation PROPERTIES POSITION_INDEPENDENT_CODE ON)
 target_include_directories(fracsim_tessellation PRIVATE ${PROJECT_SOURCE_DIR}/include)
 target_link_libraries(fracsim_tessellation PRIVATE CGAL::CGAL fracsim_warnings)
+# CGAL's arrangements (the polygon Boolean operations) cast their face iterators to filtered
+# ones, which UndefinedBehaviorSanitizer's dynamic-type check reports as a bad downcast in
+# CGAL's own headers: the sanitized build keeps every other check on these units.
+if(FRACSIM_SANITIZE OR FRACSIM_FUZZ)
+  target_compile_options(fracsim_tessellation PRIVATE -fno-sanitize=vptr)
+endif()
 target_link_libraries(fracsim_core PRIVATE fracsim_tessellation)
 
 add_executable(fracsim app/main.cpp)
