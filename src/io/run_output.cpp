@@ -1,6 +1,7 @@
 #include "fracsim/io/run_output.hpp"
 
 #include "fracsim/base/run_times.hpp"
+#include "fracsim/geometry/dof_numbering.hpp"
 #include "fracsim/geometry/lattice.hpp"
 #include "fracsim/io/crack_picture.hpp"
 #include "fracsim/io/output_directory.hpp"
@@ -14,18 +15,6 @@
 #include <iterator>
 
 namespace fracsim {
-
-namespace {
-
-/// Index of each global node in `nodes`, or -1.
-std::vector<int> positions(const std::vector<int>& nodes, int numNodes) {
-  std::vector<int> position(static_cast<std::size_t>(numNodes), -1);
-  for (std::size_t i = 0; i < nodes.size(); ++i)
-    position[nodes[i]] = static_cast<int>(i);
-  return position;
-}
-
-} // namespace
 
 struct RunOutput::Impl {
   const Lattice& lattice;
@@ -49,7 +38,7 @@ struct RunOutput::Impl {
   Impl(const Lattice& l, const OutputSettings& o, const OutputDirectory& directory,
        const std::vector<int>& nodes, const std::vector<int>& links, MPI_Comm c, int r)
       : lattice(l), settings(o), comm(c), rank(r), ownedNodes(nodes), ownedLinks(links),
-        ownedPosition(positions(nodes, l.numNodes())),
+        ownedPosition(ownedPositions(nodes, l.numNodes())),
         degree(static_cast<std::size_t>(l.numNodes()), 0),
         fields(c, directory.file("fields.h5"), directory.file("fields.xdmf"), l, nodes, links),
         energy(directory.file("energy.csv"), r == 0),

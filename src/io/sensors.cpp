@@ -28,6 +28,27 @@ double distanceChange(double dx, double dy, double du, double dv) {
   return (2.0 * (dx * du + dy * dv) + (du * du + dv * dv)) / sum;
 }
 
+std::vector<int> reactionSensorRows(const SensorSettings& sensor,
+                                    const std::vector<int>& ownedPosition) {
+  std::vector<int> rows;
+  for (int node : sensor.nodes)
+    if (const int position = ownedPosition[static_cast<std::size_t>(node)]; position >= 0)
+      for (int d = 0; d < 3; ++d)
+        if (sensor.dofs[static_cast<std::size_t>(d)])
+          rows.push_back(3 * position + d);
+  std::sort(rows.begin(), rows.end());
+  return rows;
+}
+
+void addReactions(const std::vector<int>& sensorRows, const std::vector<int>& supportRows,
+                  const double* reaction, double* sum) {
+  for (int row : sensorRows) {
+    const auto slot = std::lower_bound(supportRows.begin(), supportRows.end(), row);
+    if (slot != supportRows.end() && *slot == row)
+      sum[row % 3] += reaction[slot - supportRows.begin()];
+  }
+}
+
 namespace {
 
 /// The ids of the links `flags` marks, ascending, into `ids`. Eight flags at a time: most links
@@ -79,12 +100,7 @@ struct SensorHistory::Impl {
       offset.push_back(fixedValues);
       switch (sensor.type) {
       case SensorType::Reaction:
-        for (int node : sensor.nodes)
-          if (const int position = ownedPosition[node]; position >= 0)
-            for (int d = 0; d < 3; ++d)
-              if (sensor.dofs[d])
-                reactionRows[k].push_back(3 * position + d);
-        std::sort(reactionRows[k].begin(), reactionRows[k].end());
+        reactionRows[k] = reactionSensorRows(sensor, ownedPosition);
         fixedValues += 3;
         break;
       case SensorType::Displacement:
@@ -167,14 +183,8 @@ void SensorHistory::write(const StepState& state) {
     const std::size_t at = s.offset[k];
     switch (sensor.type) {
     case SensorType::Reaction:
-      if (state.reactionRows != nullptr && state.reaction != nullptr) {
-        const auto& rows = *state.reactionRows;
-        for (int row : s.reactionRows[k]) {
-          const auto slot = std::lower_bound(rows.begin(), rows.end(), row);
-          if (slot != rows.end() && *slot == row)
-            s.buffer[at + row % 3] += state.reaction[slot - rows.begin()];
-        }
-      }
+      if (state.reactionRows != nullptr && state.reaction != nullptr)
+        addReactions(s.reactionRows[k], *state.reactionRows, state.reaction, &s.buffer[at]);
       break;
     case SensorType::Displacement:
       s.addNode(state.displacement, sensor.cells[0], at);

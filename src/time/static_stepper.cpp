@@ -9,8 +9,10 @@
 #include "fracsim/base/mpi.hpp"
 #include "fracsim/base/parameters.hpp"
 #include "fracsim/base/registry.hpp"
+#include "fracsim/geometry/dof_numbering.hpp"
 #include "fracsim/geometry/lattice.hpp"
 #include "fracsim/io/output_settings.hpp"
+#include "fracsim/io/sensors.hpp"
 #include "fracsim/loads/conditions.hpp"
 #include "fracsim/parallel/link_system.hpp"
 #include "fracsim/solvers/nonlinear_solver.hpp"
@@ -217,7 +219,7 @@ public:
     Vector meanForce(system.ownedMap());
     meanForce.update(0.5, internal, 0.5, *previousInternal_, 0.0);
     state.energy.externalWork += meanForce.dot(increment);
-    if (stopSensor_)
+    if (stopping_)
       checkStop(k);
     if (root) {
       run_->log << "fracsim: load step " << k << "/" << steps_ << " (t = " << t
@@ -254,6 +256,7 @@ private:
                        " control scales the deck's loads and prescribed displacements, and at "
                        "Final Time it has none (no Loads, no nonzero Boundary Conditions "
                        "Displacement)");
+    ownedPosition_ = ownedPositions(run.system.ownedNodes(), run.lattice.numNodes());
     if (!stopSensorName_.empty())
       setUpStop(run);
     if (control_ == Control::ArcLength) {
@@ -269,10 +272,6 @@ private:
                        "Sensor control");
     const ControlledSensor sensor =
         findControlledSensor(sensorName_, run.output.sensors, sensorPath);
-    ownedPosition_.assign(static_cast<std::size_t>(run.lattice.numNodes()), -1);
-    const auto& owned = run.system.ownedNodes();
-    for (std::size_t i = 0; i < owned.size(); ++i)
-      ownedPosition_[static_cast<std::size_t>(owned[i])] = static_cast<int>(i);
     sensorControl_ = std::make_unique<SensorControl>(sensor, run.lattice, ownedPosition_,
                                                      rawMpiComm(*run.system.comm()));
   }
@@ -291,8 +290,9 @@ private:
         if (dof < 0)
           throw InputError(path + ": a Reaction sensor has the components fx, fy and m, not \"" +
                            component + "\"");
-        stopSensor_ = std::make_unique<SensorSettings>(sensor);
+        stopRows_ = reactionSensorRows(sensor, ownedPosition_);
         stopDof_ = dof;
+        stopping_ = true;
         if (stopFraction_ <= 0.0)
           throw InputError("fracsim/Time Integrator/Static/Stop Below Peak Fraction: must be > 0 "
                            "with a Stop Sensor");
@@ -306,15 +306,9 @@ private:
   /// Ends the run when the stop sensor has fallen below its fraction of the peak.
   void checkStop(int k) {
     const MotionState& state = *state_;
-    const auto& owned = run_->system.ownedNodes();
-    double mine = 0.0;
-    for (std::size_t i = 0; i < state.supportRows.size(); ++i) {
-      const int row = state.supportRows[i];
-      const int node = owned[static_cast<std::size_t>(row / 3)];
-      if (row % 3 == stopDof_ &&
-          std::binary_search(stopSensor_->nodes.begin(), stopSensor_->nodes.end(), node))
-        mine += state.supportReaction[i];
-    }
+    double sums[3] = {0.0, 0.0, 0.0};
+    addReactions(stopRows_, state.supportRows, state.supportReaction.data(), sums);
+    const double mine = sums[stopDof_];
     double value = 0.0;
     MPI_Allreduce(&mine, &value, 1, MPI_DOUBLE, MPI_SUM, rawMpiComm(*run_->system.comm()));
     peak_ = std::max(peak_, std::abs(value));
@@ -405,7 +399,8 @@ private:
   Control control_ = Control::Load;
   std::string stopSensorName_;
   double stopFraction_ = 0.0;
-  std::unique_ptr<SensorSettings> stopSensor_;
+  std::vector<int> stopRows_; ///< the owned rows of the Stop Sensor's reactions
+  bool stopping_ = false;     ///< a Stop Sensor watches the run
   int stopDof_ = 0;
   double peak_ = 0.0;
   bool ended_ = false;

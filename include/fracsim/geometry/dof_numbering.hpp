@@ -18,6 +18,15 @@ inline std::size_t globalDofOfRow(const std::vector<int>& ownedNodes, int row) {
   return globalDof(ownedNodes[static_cast<std::size_t>(row / 3)], row % 3);
 }
 
+/// Each global node's place among `ownedNodes` (its owned row is 3 times that), or -1 for a
+/// node this rank does not own.
+inline std::vector<int> ownedPositions(const std::vector<int>& ownedNodes, int numNodes) {
+  std::vector<int> position(static_cast<std::size_t>(numNodes), -1);
+  for (std::size_t i = 0; i < ownedNodes.size(); ++i)
+    position[static_cast<std::size_t>(ownedNodes[i])] = static_cast<int>(i);
+  return position;
+}
+
 /// The owned rows whose dof `constrained` (one flag per global dof) marks, ascending: what the
 /// tangent, the solver and the boundary conditions each treat as prescribed rows.
 inline std::vector<int> ownedConstrainedRows(const std::vector<char>& constrained,

@@ -34,6 +34,16 @@ PointMotion materialPointMotion(const Point2& nucleus, const Point2& point, doub
 /// (2 D.d + d.d) / (|D + d| + |D|) so that a small change keeps its digits.
 double distanceChange(double dx, double dy, double du, double dv);
 
+/// The owned rows (3 per owned node: u, v, psi) whose reactions a Reaction sensor sums: the dofs
+/// its condition prescribes at the nodes this rank owns (`ownedPosition`), ascending.
+std::vector<int> reactionSensorRows(const SensorSettings& sensor,
+                                    const std::vector<int>& ownedPosition);
+
+/// Adds the reactions at `sensorRows` (from reactionSensorRows()) to sum[0..3) (fx, fy, m),
+/// given the reactions `reaction` at the ascending owned rows `supportRows` [N, N, N m].
+void addReactions(const std::vector<int>& sensorRows, const std::vector<int>& supportRows,
+                  const double* reaction, double* sum);
+
 /// The values of the Cracks columns: broken links, their summed facet length [m] and the largest
 /// opening across a broken facet [m] (0 when none is broken).
 struct CrackSummary {
