@@ -58,6 +58,8 @@ fracsim_unit_test(checkpoint_test checkpoint_test.cpp)
 fracsim_unit_test(dof_map_test dof_map_test.cpp MPI)
 fracsim_unit_test(dof_layout_test dof_layout_test.cpp MPI)
 fracsim_unit_test(jacobian_graph_test jacobian_graph_test.cpp MPI)
+# Rows gathered node by node (threads, devices) give the bits of rows added as the links go.
+fracsim_unit_test(link_rows_test link_rows_test.cpp MPI)
 # The reduced decks of tests/regression against their stored key numbers (issue 6).
 fracsim_unit_test(regression_test regression_test.cpp MPI)
 # Output/Sensors against hand-worked values, and on 1 and 2 ranks.

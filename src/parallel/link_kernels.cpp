@@ -80,19 +80,61 @@ struct LinkForceCheckingFracture {
 /// The matrix values the tangent kernels add into.
 using MatrixValues = decltype(std::declval<CrsMatrix&>().getLocalMatrixDevice().values);
 
-/// A link's force and consistent tangent, its block added at `offsets`.
-struct LinkForceAndTangent {
-  LinkSections sections;
+/// Where the tangent kernels put a link's 6 x 6 block: added at `offsets` as the links are
+/// computed, or, with `blocks` allocated (the kernels run concurrently), stored there for
+/// gatherLinkTangents() to add node by node in link order.
+struct TangentSink {
   Kokkos::View<const int* [36], DeviceType> offsets;
   MatrixValues values;
+  Kokkos::View<double* [36], DeviceType> blocks;
+
+  /// Puts link k's block (row-major, rows and columns as the link's six dofs).
+  KOKKOS_INLINE_FUNCTION void put(int k, const double stiffness[36]) const {
+    if (blocks.extent(0) != 0) {
+      for (int e = 0; e < 36; ++e)
+        blocks(k, e) = stiffness[e];
+      return;
+    }
+    for (int e = 0; e < 36; ++e)
+      if (offsets(k, e) >= 0)
+        Kokkos::atomic_add(&values(offsets(k, e)), stiffness[e]);
+  }
+};
+
+/// Adds the blocks a TangentSink stored to the rows of the owned nodes: each node its intact
+/// links' rows, in link order (the order the links add them in on one thread).
+void gatherLinkTangents(const NodeIncidence& incidence, const LocalLinks& links, int numOwned,
+                        const TangentSink& sink) {
+  const auto start = incidence.start;
+  const auto entry = incidence.entry;
+  const auto states = links.state;
+  const auto offsets = sink.offsets;
+  const auto values = sink.values;
+  const auto blocks = sink.blocks;
+  Kokkos::parallel_for(
+      "link tangents into rows", Kokkos::RangePolicy<ExecutionSpace>(0, numOwned),
+      KOKKOS_LAMBDA(const int node) {
+        for (int n = start(node); n < start(node + 1); ++n) {
+          const int k = entry(n) / 2, a = entry(n) % 2;
+          if (!(states(k) & link_state::kIntact))
+            continue;
+          for (int e = 18 * a; e < 18 * a + 18; ++e)
+            if (offsets(k, e) >= 0)
+              values(offsets(k, e)) += blocks(k, e);
+        }
+      });
+}
+
+/// A link's force and consistent tangent, its block put into `sink`.
+struct LinkForceAndTangent {
+  LinkSections sections;
+  TangentSink sink;
 
   KOKKOS_INLINE_FUNCTION double operator()(int k, const LinkEnds&, const double dofs[6],
                                            double force[6], bool) const {
     double stiffness[36];
     const double w = linkForceAndTangent(sections(k), dofs, force, stiffness);
-    for (int e = 0; e < 36; ++e)
-      if (offsets(k, e) >= 0)
-        Kokkos::atomic_add(&values(offsets(k, e)), stiffness[e]);
+    sink.put(k, stiffness);
     return w;
   }
 };
@@ -105,8 +147,7 @@ struct StressAveragedLinkForce {
   DofLayout::Gathered previous;
   double alpha1 = 0.0;
   bool withTangent = false;
-  Kokkos::View<const int* [36], DeviceType> offsets;
-  MatrixValues values;
+  TangentSink sink;
   bool withEarlier = false;    ///< the second sub-step of Order 2: `earlier` is read
   DofLayout::Gathered earlier; ///< the start of the sub-step before
   double earlierWeight = 0.0;  ///< the weight of that sub-step's strain increment
@@ -125,11 +166,13 @@ struct StressAveragedLinkForce {
                                  withEarlier ? before : nullptr, earlierWeight);
     for (int i = 0; i < 6; ++i)
       force[i] = local[i].val();
-    if (withTangent)
+    if (withTangent) {
+      double stiffness[36];
       for (int i = 0; i < 6; ++i)
         for (int j = 0; j < 6; ++j)
-          if (offsets(k, 6 * i + j) >= 0)
-            Kokkos::atomic_add(&values(offsets(k, 6 * i + j)), local[i].dx(j));
+          stiffness[6 * i + j] = local[i].dx(j);
+      sink.put(k, stiffness);
+    }
     return 0.0;
   }
 };
@@ -143,8 +186,54 @@ double sumOverRanks(const Comm& comm, double value) {
 
 } // namespace
 
-Kokkos::View<const HalfAngle*, DeviceType>
-LinkSystem::nodeHalfAngles(const DofLayout::Gathered& displacement) const {
+NodeIncidence nodeIncidence(const LocalLinks& links, int numOwned) {
+  const auto endsHost = Kokkos::create_mirror_view_and_copy(Kokkos::HostSpace(), links.ends);
+  const int numLocalLinks = static_cast<int>(endsHost.extent(0));
+  const CompressedRows rows = compressedRows(numOwned, [&](const auto& add) {
+    for (int k = 0; k < numLocalLinks; ++k)
+      for (int a = 0; a < 2; ++a)
+        if (endsHost(k)[a] < numOwned)
+          add(endsHost(k)[a], 2 * k + a);
+  });
+  // Copied into views that own their memory: the rows die with this function.
+  auto onDevice = [](const std::vector<int>& values, const char* label) {
+    const Kokkos::View<int*, DeviceType> view(
+        Kokkos::view_alloc(Kokkos::WithoutInitializing, std::string(label)), values.size());
+    Kokkos::deep_copy(
+        view, Kokkos::View<const int*, Kokkos::HostSpace, Kokkos::MemoryTraits<Kokkos::Unmanaged>>(
+                  values.data(), values.size()));
+    return view;
+  };
+  NodeIncidence incidence;
+  incidence.start = onDevice(rows.start, "node incidence start");
+  incidence.entry = onDevice(rows.value, "node incidence");
+  return incidence;
+}
+
+void LinkSystem::gatherRowsByNode(bool byNode) {
+  rowsByNode_ = byNode;
+  if (!byNode) {
+    incidence_ = {};
+    linkForceRows_ = {};
+    linkTangentRows_ = {};
+    return;
+  }
+  if (incidence_.start.extent(0) == 0)
+    incidence_ = nodeIncidence(links_, layout_.numOwnedNodes());
+  if (linkForceRows_.extent(0) == 0)
+    linkForceRows_ = Kokkos::View<double* [6], DeviceType>(
+        Kokkos::view_alloc(Kokkos::WithoutInitializing, "link forces"), links_.size());
+}
+
+const Kokkos::View<double* [36], DeviceType>& LinkSystem::tangentRows() const {
+  if (rowsByNode_ && linkTangentRows_.extent(0) == 0)
+    linkTangentRows_ = Kokkos::View<double* [36], DeviceType>(
+        Kokkos::view_alloc(Kokkos::WithoutInitializing, "link tangents"), links_.size());
+  return linkTangentRows_;
+}
+
+Kokkos::View<const HalfAngle*, DeviceType> LinkSystem::nodeHalfAngles(
+    const DofLayout::Gathered& displacement) const {
   const auto halves = halfAngles_;
   Kokkos::parallel_for(
       "node half angles", Kokkos::RangePolicy<ExecutionSpace>(0, halves.extent(0)),
@@ -158,9 +247,11 @@ double LinkSystem::explicitLinkForces(const Vector& d, Vector& force, int* faili
   const int numOwned = layout_.numOwnedNodes();
   const auto halves = nodeHalfAngles(displacement);
   const auto forceValues = dofValuesToAdd(force);
+  const LinkRows byNode{incidence_, linkForceRows_};
+  const LinkRows* rows = rowsByNode_ ? &byNode : nullptr;
   if (failing == nullptr)
     return assembleLinks("link forces", links_, displacement, numOwned, forceValues,
-                         LinkForce{links_.sections, halves});
+                         LinkForce{links_.sections, halves}, rows);
   // Links that reach P >= 1 take a slot of failureList_; when there are more of them than
   // slots, the pass runs again with room for all (rare: a step breaks few links).
   for (;;) {
@@ -169,7 +260,8 @@ double LinkSystem::explicitLinkForces(const Vector& d, Vector& force, int* faili
     const double energy = assembleLinks(
         "link forces and fracture criterion", links_, displacement, numOwned, forceValues,
         LinkForceCheckingFracture{links_.sections, halves, links_.thresholds, failureList_,
-                                  failureCount_, capacity});
+                                  failureCount_, capacity},
+        rows);
     Kokkos::deep_copy(*failing, failureCount_);
     if (*failing <= capacity)
       return energy;
@@ -225,10 +317,14 @@ double LinkSystem::internalForceAndTangent(const Vector& d, Vector& force,
   const TangentOffsets& offsets = startTangent(tangent);
   const auto displacement = layout_.gather(d, DofLayout::Slot::Current);
   force.putScalar(0.0);
+  const int numOwned = layout_.numOwnedNodes();
+  const TangentSink sink{offsets.link, tangent.getLocalMatrixDevice().values, tangentRows()};
+  const LinkRows byNode{incidence_, linkForceRows_};
   const double energy = assembleLinks(
-      "link forces and tangents", links_, displacement, layout_.numOwnedNodes(),
-      dofValuesToAdd(force),
-      LinkForceAndTangent{links_.sections, offsets.link, tangent.getLocalMatrixDevice().values});
+      "link forces and tangents", links_, displacement, numOwned, dofValuesToAdd(force),
+      LinkForceAndTangent{links_.sections, sink}, rowsByNode_ ? &byNode : nullptr);
+  if (sink.blocks.extent(0) != 0)
+    gatherLinkTangents(incidence_, links_, numOwned, sink);
   addConstrainedDiagonal(tangent, offsets);
   tangent.fillComplete();
   addContact(d, force, &tangent);
@@ -245,18 +341,20 @@ void LinkSystem::stressAveragedForce(const Vector& dOld, const Vector& dNew, dou
   force.putScalar(0.0);
   {
     StressAveragedLinkForce contribution{
-        links_.sections, previousDisplacement, alpha1, tangent != nullptr, {}, {}, false, {}, 0.0};
+        links_.sections, previousDisplacement, alpha1, tangent != nullptr, {}, false, {}, 0.0};
     if (dEarlier) {
       contribution.withEarlier = true;
       contribution.earlier = layout_.gather(*dEarlier, DofLayout::Slot::Earlier);
       contribution.earlierWeight = earlierWeight;
     }
-    if (tangent) {
-      contribution.offsets = offsets->link;
-      contribution.values = tangent->getLocalMatrixDevice().values;
-    }
-    assembleLinks("stress-averaged link forces", links_, displacement, layout_.numOwnedNodes(),
-                  dofValuesToAdd(force), contribution);
+    if (tangent)
+      contribution.sink = {offsets->link, tangent->getLocalMatrixDevice().values, tangentRows()};
+    const int numOwned = layout_.numOwnedNodes();
+    const LinkRows byNode{incidence_, linkForceRows_};
+    assembleLinks("stress-averaged link forces", links_, displacement, numOwned,
+                  dofValuesToAdd(force), contribution, rowsByNode_ ? &byNode : nullptr);
+    if (tangent && contribution.sink.blocks.extent(0) != 0)
+      gatherLinkTangents(incidence_, links_, numOwned, contribution.sink);
     if (tangent)
       addConstrainedDiagonal(*tangent, *offsets);
   }
@@ -277,23 +375,28 @@ double LinkSystem::stressAveragedDissipation(const Vector& dOld, const Vector& d
   const auto ends = links_.ends;
   const auto sections = links_.sections;
   const auto states = links_.state;
-  double dissipation = 0.0;
+  const int numLinks = static_cast<int>(ends.extent(0));
   // Not an assembly: no force, and each link booked once, by its owner.
-  Kokkos::parallel_reduce(
-      "stress-averaged dissipation", Kokkos::RangePolicy<ExecutionSpace>(0, ends.extent(0)),
-      KOKKOS_LAMBDA(const int k, double& sum) {
-        if (states(k) != (link_state::kIntact | link_state::kCountsEnergy))
-          return;
-        double dofs[6], old[6], before[6];
-        gatherDofs(ends(k), displacement, dofs);
-        gatherDofs(ends(k), previousDisplacement, old);
-        if (withEarlier)
-          gatherDofs(ends(k), earlierDisplacement, before);
-        sum += fracsim::stressAveragedDissipation(sections(k), old, dofs, alpha1,
-                                                  withEarlier ? before : nullptr, earlierWeight);
-      },
-      dissipation);
-  return sumOverRanks(*layout_.comm(), dissipation);
+  const auto dissipation = orderedSums<1>(
+      "stress-averaged dissipation", (numLinks + kLinksPerItem - 1) / kLinksPerItem,
+      KOKKOS_LAMBDA(const int item, double part[1]) {
+        double sum = 0.0;
+        const int first = item * kLinksPerItem;
+        const int end = numLinks - first < kLinksPerItem ? numLinks : first + kLinksPerItem;
+        for (int k = first; k < end; ++k) {
+          if (states(k) != (link_state::kIntact | link_state::kCountsEnergy))
+            continue;
+          double dofs[6], old[6], before[6];
+          gatherDofs(ends(k), displacement, dofs);
+          gatherDofs(ends(k), previousDisplacement, old);
+          if (withEarlier)
+            gatherDofs(ends(k), earlierDisplacement, before);
+          sum += fracsim::stressAveragedDissipation(sections(k), old, dofs, alpha1,
+                                                    withEarlier ? before : nullptr, earlierWeight);
+        }
+        part[0] = sum;
+      });
+  return sumOverRanks(*layout_.comm(), dissipation[0]);
 }
 
 double initialStiffnessGershgorinBound(const Lattice& lattice, const DofLayout& layout,
@@ -304,22 +407,9 @@ double initialStiffnessGershgorinBound(const Lattice& lattice, const DofLayout& 
   // (the order an accumulation over the links adds them in), from a list of its links: no
   // accumulator per node, which made this the peak of an explicit run (120 bytes per node).
   const int numOwned = layout.numOwnedNodes();
-  const auto endsHost = Kokkos::create_mirror_view_and_copy(Kokkos::HostSpace(), links.ends);
-  const int numLocalLinks = static_cast<int>(endsHost.extent(0));
-  // Row i of the incidence: 2 k + a for each link k whose end a is owned node i, in link order.
-  const CompressedRows incidenceRows = compressedRows(numOwned, [&](const auto& add) {
-    for (int k = 0; k < numLocalLinks; ++k)
-      for (int a = 0; a < 2; ++a)
-        if (endsHost(k)[a] < numOwned)
-          add(endsHost(k)[a], 2 * k + a);
-  });
-  // On the device (the host arrays themselves where the device is the host: no second copy).
-  using HostInts =
-      Kokkos::View<const int*, Kokkos::HostSpace, Kokkos::MemoryTraits<Kokkos::Unmanaged>>;
-  const auto incidenceStart = Kokkos::create_mirror_view_and_copy(
-      DeviceType::memory_space(), HostInts(incidenceRows.start.data(), incidenceRows.start.size()));
-  const auto incidence = Kokkos::create_mirror_view_and_copy(
-      DeviceType::memory_space(), HostInts(incidenceRows.value.data(), incidenceRows.value.size()));
+  const NodeIncidence incidenceRows = nodeIncidence(links, numOwned);
+  const auto incidenceStart = incidenceRows.start;
+  const auto incidence = incidenceRows.entry;
   // The lumped mass (m, J) per local node.
   const auto& localNodes = layout.localNodes();
   Kokkos::View<double* [2], DeviceType> cellMass("lumped mass", localNodes.size());

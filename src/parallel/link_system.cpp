@@ -4,6 +4,7 @@
 #include "fracsim/parallel/contact_system.hpp"
 #include "fracsim/parallel/critical_step_bound.hpp"
 #include "fracsim/parallel/gather.hpp"
+#include "fracsim/parallel/ordered_sums.hpp"
 
 #include <Teuchos_CommHelpers.hpp>
 
@@ -89,6 +90,7 @@ LinkSystem::LinkSystem(const Lattice& lattice, const Material& material,
       Kokkos::View<HalfAngle*, DeviceType>("node half angles", layout_.localNodes().size());
   failureList_ = Kokkos::View<Failure*, DeviceType>("failing links", 64);
   failureCount_ = Kokkos::View<int, DeviceType>("failing link count");
+  gatherRowsByNode(kernelsRunConcurrently());
   const double E = material.youngsModulus;
   double stiffness = 0.0;
   for (int k = 0; k < lattice.numLinks(); ++k)

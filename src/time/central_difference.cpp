@@ -12,6 +12,7 @@
 #include "fracsim/base/registry.hpp"
 #include "fracsim/io/checkpoint.hpp"
 #include "fracsim/parallel/link_system.hpp"
+#include "fracsim/parallel/ordered_sums.hpp"
 #include "fracsim/time/dynamics.hpp"
 #include "fracsim/time/fracture_state.hpp"
 #include "fracsim/time/stepper.hpp"
@@ -89,18 +90,14 @@ private:
 ///   a = M^-1 (F_ext(t_{n+1}) - F_int - C v_{n+1/2}),  v_{n+3/2} = v_{n+1/2} + dt a,
 /// and the sums 1/2 v_{n+1/2}' M v_{n+3/2}, mean F_ext . dd and C v . dd with dd = dt v_{n+1/2};
 /// with WithMean (output steps) also the mean velocity (v_{n+1/2} + v_{n+3/2}) / 2.
-/// One work item is a block of kRows rows whose sums run in registers: added to the reduction's
-/// memory row by row, every store of a velocity could alias them, and the chain of loads and
-/// stores through memory was most of the pass. The rows are added in the same order as one by
-/// one, so the sums are bit for bit those of a row-by-row pass. On a GPU, one row per thread.
+/// One work item is a block of kRows rows whose sums run in registers (added to memory row by
+/// row, every store of a velocity could alias them, and the chain of loads and stores through
+/// memory was most of the pass), from zero; the blocks' sums are added in block order
+/// (parallel/ordered_sums.hpp), so they are the same bits on any number of threads.
 template <bool WithMean> struct LeapfrogUpdate : LeapfrogSums {
   using View = Kokkos::View<double**, Kokkos::LayoutLeft, DeviceType>;
   using ConstView = Kokkos::View<const double**, Kokkos::LayoutLeft, DeviceType>;
-  using value_type = double[];
-  using size_type = int;
-  static constexpr int kRows =
-      Kokkos::SpaceAccessibility<ExecutionSpace, Kokkos::HostSpace>::accessible ? 64 : 1;
-  const unsigned value_count = 3;
+  static constexpr int kRows = 64;
 
   ConstView internal, damping, mass, inverseMass;
   Kokkos::View<const int*, DeviceType> loadSlot;                  ///< RowLoads::slot
@@ -113,9 +110,9 @@ template <bool WithMean> struct LeapfrogUpdate : LeapfrogSums {
   /// The number of work items for `rows` rows.
   static int blocks(int rows) { return (rows + kRows - 1) / kRows; }
 
-  KOKKOS_INLINE_FUNCTION void operator()(const int block, double sums[]) const {
-    double kinetic = sums[kKinetic], externalWork = sums[kExternalWork],
-           dampingWork = sums[kDampingWork];
+  /// Updates the rows of `block` and sets its sums.
+  KOKKOS_INLINE_FUNCTION void operator()(const int block, double sums[3]) const {
+    double kinetic = 0.0, externalWork = 0.0, dampingWork = 0.0;
     const int first = block * kRows, numRows = static_cast<int>(velocity.extent(0));
     const int end = numRows - first < kRows ? numRows : first + kRows;
     for (int row = first; row < end; ++row) {
@@ -141,14 +138,6 @@ template <bool WithMean> struct LeapfrogUpdate : LeapfrogSums {
     sums[kKinetic] = kinetic;
     sums[kExternalWork] = externalWork;
     sums[kDampingWork] = dampingWork;
-  }
-  KOKKOS_INLINE_FUNCTION void init(double sums[]) const {
-    for (unsigned i = 0; i < value_count; ++i)
-      sums[i] = 0.0;
-  }
-  KOKKOS_INLINE_FUNCTION void join(volatile double sums[], const volatile double more[]) const {
-    for (unsigned i = 0; i < value_count; ++i)
-      sums[i] += more[i];
   }
 };
 
@@ -395,11 +384,13 @@ private:
     update.velocity = halfVelocity().getLocalViewDevice(Tpetra::Access::ReadWrite);
     update.dt = dt_;
     update.damped = damping_ != nullptr;
+    const Update pass = update;
+    const auto sums = orderedSums<3>(
+        "leapfrog update", update.blocks(static_cast<int>(update.velocity.extent(0))),
+        KOKKOS_LAMBDA(const int block, double part[3]) { pass(block, part); });
     Sums local{};
-    Kokkos::parallel_reduce("leapfrog update",
-                            Kokkos::RangePolicy<ExecutionSpace>(
-                                0, update.blocks(static_cast<int>(update.velocity.extent(0)))),
-                            update, local.data());
+    for (int i = 0; i < 3; ++i)
+      local[i] = sums[i];
     return local;
   }
 

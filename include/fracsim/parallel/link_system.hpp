@@ -199,6 +199,14 @@ public:
   /// dofs.
   double typicalStiffness() const { return typicalStiffness_; }
 
+  /// Whether the link kernels store each link's force (and tangent block) for the owned nodes
+  /// to gather in link order (on), or add them to the rows as they go (off): the same bits
+  /// either way. On by default where the kernels run concurrently, where adding as they go
+  /// would race or sum in a thread-dependent order (docs/parallel.md, "Threads").
+  void gatherRowsByNode(bool byNode);
+  /// Whether gatherRowsByNode is on.
+  bool rowsGatheredByNode() const { return rowsByNode_; }
+
 private:
   /// The link forces and the fracture criterion of internalForceCheckingFracture(), without
   /// contact.
@@ -216,6 +224,9 @@ private:
   const TangentOffsets& startTangent(CrsMatrix& tangent) const;
   /// Adds the prescribed dofs' diagonal to `tangent` after the link kernels.
   void addConstrainedDiagonal(CrsMatrix& tangent, const TangentOffsets& offsets) const;
+  /// Where the tangent kernels store the links' blocks when rows are gathered by node
+  /// (allocated on first use), else an empty view.
+  const Kokkos::View<double* [36], DeviceType>& tangentRows() const;
 
   const Lattice& lattice_;
   std::vector<int> owner_;
@@ -235,6 +246,12 @@ private:
   mutable Kokkos::View<int, DeviceType> failureCount_;
   /// cos(psi/2) - 1 and sin(psi/2) per local node, refreshed by every force evaluation.
   Kokkos::View<HalfAngle*, DeviceType> halfAngles_;
+  /// gatherRowsByNode(): the owned nodes' links, and the links' forces and tangent blocks for
+  /// them to gather (48 and 288 bytes per link, only while on).
+  bool rowsByNode_ = false;
+  NodeIncidence incidence_;
+  Kokkos::View<double* [6], DeviceType> linkForceRows_;
+  mutable Kokkos::View<double* [36], DeviceType> linkTangentRows_;
 };
 
 } // namespace fracsim

@@ -80,4 +80,15 @@ struct LocalLinks {
   int size() const { return static_cast<int>(ids.size()); }
 };
 
+/// The local links of each owned node, for kernels that work node by node: entry 2 k + a for
+/// each local link k whose end a is owned node i, in link order, at entry[start(i) ..
+/// start(i + 1)).
+struct NodeIncidence {
+  Kokkos::View<const int*, DeviceType> start; ///< numOwned + 1 offsets into entry
+  Kokkos::View<const int*, DeviceType> entry; ///< 2 k + a
+};
+
+/// The NodeIncidence of `links` over the first numOwned local nodes (the owned ones).
+NodeIncidence nodeIncidence(const LocalLinks& links, int numOwned);
+
 } // namespace fracsim

@@ -1,0 +1,135 @@
+// The two ways the link kernels put forces and tangent blocks into the rows (as the links go on
+// one thread; stored per link and gathered node by node when the kernels run on several threads
+// or a device) give the same bits: forces, stored energy, tangent values, the stress-averaged
+// force and its Jacobian, with links broken. So the threaded results are those of one thread,
+// and (the rows summing in global link order either way) those of any number of ranks. On 1 and
+// 2 ranks.
+
+#include "fracsim/parallel/link_system.hpp"
+#include "fracsim/parallel/partition.hpp"
+
+#include "test_support.hpp"
+
+#include <Teuchos_DefaultMpiComm.hpp>
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <cstring>
+#include <random>
+#include <vector>
+
+using namespace fracsim;
+
+namespace {
+
+/// A lattice in a random large motion with every seventh link broken, on this run's ranks.
+struct MovedLattice {
+  Lattice lattice = fracsim::testing::voronoiLattice({0.0, 0.0, 0.04, 0.03}, 0.002);
+  Teuchos::RCP<const Comm> comm = Teuchos::rcp(new Teuchos::MpiComm<int>(MPI_COMM_WORLD));
+  LinkSystem system{lattice, Material{3.0e10, 1.25e10, 2400.0, 1.0},
+                    coordinateBisection(lattice, comm->getSize()), comm};
+  Vector before{system.ownedMap()}, after{system.ownedMap()};
+
+  MovedLattice() {
+    std::vector<char> broken(static_cast<std::size_t>(lattice.numLinks()), 0);
+    for (std::size_t k = 0; k < broken.size(); k += 7)
+      broken[k] = 1;
+    system.setBrokenLinks(broken);
+    std::mt19937 random(5);
+    std::uniform_real_distribution<double> uniform(-1.0, 1.0);
+    std::vector<double> d(3 * static_cast<std::size_t>(lattice.numNodes())), e(d.size());
+    for (std::size_t i = 0; i < d.size(); ++i) {
+      const double scale = i % 3 == 2 ? 0.3 : 2e-4; // rad, m
+      d[i] = scale * uniform(random);
+      e[i] = d[i] + 0.1 * scale * uniform(random);
+    }
+    system.scatterOwned(d, before);
+    system.scatterOwned(e, after);
+  }
+};
+
+/// The owned entries of a vector.
+std::vector<double> valuesOf(const Vector& v) {
+  const auto view = v.getLocalViewHost(Tpetra::Access::ReadOnly);
+  return std::vector<double>(view.data(), view.data() + view.extent(0));
+}
+
+/// The local values of a matrix.
+std::vector<double> valuesOf(const CrsMatrix& m) {
+  const auto local = m.getLocalMatrixHost();
+  return std::vector<double>(local.values.data(), local.values.data() + local.values.extent(0));
+}
+
+/// Whether two arrays hold the same bits.
+bool sameBits(const std::vector<double>& a, const std::vector<double>& b) {
+  return a.size() == b.size() && std::memcmp(a.data(), b.data(), a.size() * sizeof(double)) == 0;
+}
+
+/// Whether two doubles are the same bits.
+bool sameBits(double a, double b) {
+  return std::memcmp(&a, &b, sizeof(double)) == 0;
+}
+
+/// What each kernel gives for the moved lattice with rows gathered by node or not.
+struct KernelResults {
+  std::vector<double> force, checkedForce, tangentForce, tangent, averagedForce, averagedJacobian;
+  double energy = 0.0, checkedEnergy = 0.0, tangentEnergy = 0.0, dissipation = 0.0;
+  int failures = 0;
+
+  KernelResults(MovedLattice& moved, bool byNode) {
+    LinkSystem& system = moved.system;
+    system.gatherRowsByNode(byNode);
+    Vector f(system.ownedMap());
+    energy = system.internalForce(moved.after, f);
+    force = valuesOf(f);
+    checkedEnergy = system.internalForceCheckingFracture(moved.after, f, failures);
+    checkedForce = valuesOf(f);
+    auto matrix = system.createMatrix();
+    tangentEnergy = system.internalForceAndTangent(moved.after, f, *matrix);
+    tangentForce = valuesOf(f);
+    tangent = valuesOf(*matrix);
+    system.stressAveragedForce(moved.before, moved.after, 0.2, f, matrix.get(), &moved.before, 0.1);
+    averagedForce = valuesOf(f);
+    averagedJacobian = valuesOf(*matrix);
+    dissipation = system.stressAveragedDissipation(moved.before, moved.after, 0.2);
+  }
+};
+
+} // namespace
+
+TEST(LinkRows, GatheringByNodeGivesTheSameBitsAsAddingAsTheLinksGo) {
+  MovedLattice moved;
+  const KernelResults asTheyGo(moved, false);
+  const KernelResults byNode(moved, true);
+  EXPECT_TRUE(moved.system.rowsGatheredByNode());
+  EXPECT_TRUE(sameBits(asTheyGo.force, byNode.force));
+  EXPECT_TRUE(sameBits(asTheyGo.checkedForce, byNode.checkedForce));
+  EXPECT_TRUE(sameBits(asTheyGo.tangentForce, byNode.tangentForce));
+  EXPECT_TRUE(sameBits(asTheyGo.tangent, byNode.tangent));
+  EXPECT_TRUE(sameBits(asTheyGo.averagedForce, byNode.averagedForce));
+  EXPECT_TRUE(sameBits(asTheyGo.averagedJacobian, byNode.averagedJacobian));
+  EXPECT_TRUE(sameBits(asTheyGo.energy, byNode.energy));
+  EXPECT_TRUE(sameBits(asTheyGo.checkedEnergy, byNode.checkedEnergy));
+  EXPECT_TRUE(sameBits(asTheyGo.tangentEnergy, byNode.tangentEnergy));
+  EXPECT_TRUE(sameBits(asTheyGo.dissipation, byNode.dissipation));
+  EXPECT_EQ(asTheyGo.failures, byNode.failures);
+  // Not a trivial agreement: the motion strains the links, some past their thresholds' scale.
+  double largest = 0.0;
+  for (double f : byNode.force)
+    largest = std::max(largest, std::abs(f));
+  EXPECT_GT(largest, 1e3);
+  EXPECT_GT(byNode.energy, 0.0);
+  EXPECT_GT(byNode.dissipation, 0.0);
+}
+
+TEST(LinkRows, BrokenLinksAddNothingToTheRowsTheyGatherInto) {
+  // A gathered row skips its broken links: breaking every link leaves zero force and tangent.
+  MovedLattice moved;
+  moved.system.setBrokenLinks(std::vector<char>(moved.lattice.numLinks(), 1));
+  const KernelResults byNode(moved, true);
+  for (double f : byNode.force)
+    EXPECT_EQ(f, 0.0);
+  for (double k : byNode.tangent)
+    EXPECT_EQ(k, 0.0);
+  EXPECT_EQ(byNode.energy, 0.0);
+}
