@@ -5,6 +5,7 @@
 #include "fracsim/physics/reissner_link.hpp"
 
 #include <Kokkos_Macros.hpp>
+#include <Kokkos_MathematicalFunctions.hpp>
 
 #include <cmath>
 #include <cstdint>
@@ -26,7 +27,8 @@ struct FractureParameters {
 /// The stretch strain eps = lambda - 1, lambda = ((1 + Sigma)^2 + Gamma^2)^(1/2), written
 /// without cancellation: eps = (2 Sigma + Sigma^2 + Gamma^2) / (lambda + 1).
 KOKKOS_INLINE_FUNCTION double stretchStrain(const LinkStrains& e) {
-  const double lambda = std::sqrt((1.0 + e.axial) * (1.0 + e.axial) + e.shear * e.shear);
+  const double lambda =
+      Kokkos::Experimental::sqrt((1.0 + e.axial) * (1.0 + e.axial) + e.shear * e.shear);
   return (2.0 * e.axial + e.axial * e.axial + e.shear * e.shear) / (lambda + 1.0);
 }
 
@@ -35,7 +37,7 @@ KOKKOS_INLINE_FUNCTION double fractureIndex(const LinkStrains& e, double psi1, d
                                             double criticalStrain, double criticalRotation) {
   const double stretch = stretchStrain(e);
   const double tension = (stretch > 0.0 ? stretch : 0.0) / criticalStrain; // fmax is a call
-  return tension * tension + std::fabs(psi1 - psi2) / criticalRotation;
+  return tension * tension + Kokkos::Experimental::fabs(psi1 - psi2) / criticalRotation;
 }
 
 /// False only when P_ij < 0.99 for certain, decided without fractureIndex()'s square root and
@@ -49,7 +51,8 @@ KOKKOS_INLINE_FUNCTION bool fractureIndexMayReachOne(const LinkStrains& e, doubl
   const double q = e.axial * (2.0 + e.axial) + e.shear * e.shear;
   const double halfQ = q <= 0.0 ? 0.0 : 0.5 * q;
   const double strainSquared = criticalStrain * criticalStrain;
-  const double bound = halfQ * halfQ * criticalRotation + std::fabs(psi1 - psi2) * strainSquared;
+  const double bound =
+      halfQ * halfQ * criticalRotation + Kokkos::Experimental::fabs(psi1 - psi2) * strainSquared;
   return !(bound < 0.99 * strainSquared * criticalRotation);
 }
 

@@ -14,6 +14,7 @@
 //   d2Sigma/dd2 = g2 p' + p g2' - (1 + Sigma) p p',  d2Gamma/dd2 = -(g1 p' + p g1') - Gamma p p'.
 
 #include <Kokkos_Macros.hpp>
+#include <Kokkos_MathematicalFunctions.hpp>
 
 #include <cmath>
 
@@ -61,7 +62,7 @@ KOKKOS_FORCEINLINE_FUNCTION BasicLinkStrains<T> reissnerStrains(const LinkSectio
 /// cos(x) - 1 without cancellation: the axial strain of a link then keeps its relative accuracy
 /// at any size, so that small vibrations converge to round-off of their own amplitude.
 KOKKOS_INLINE_FUNCTION double cosineMinusOne(double x) {
-  const double half = std::sin(0.5 * x);
+  const double half = Kokkos::Experimental::sin(0.5 * x);
   return -2.0 * half * half;
 }
 
@@ -103,7 +104,7 @@ KOKKOS_INLINE_FUNCTION HalfAngle halfAngle(double psi) {
     }
     return {cosine * h2, sine * h};
   }
-  const double s = std::sin(0.25 * psi), c = std::cos(0.25 * psi);
+  const double s = Kokkos::Experimental::sin(0.25 * psi), c = Kokkos::Experimental::cos(0.25 * psi);
   return {-2.0 * s * s, 2.0 * s * c};
 }
 
@@ -111,7 +112,7 @@ KOKKOS_INLINE_FUNCTION HalfAngle halfAngle(double psi) {
 KOKKOS_INLINE_FUNCTION LinkStrains linkStrains(const LinkSection& link, const double d[6]) {
   const double meanRotation = 0.5 * (d[2] + d[5]);
   return reissnerStrains(link, d[3] - d[0], d[4] - d[1], d[5] - d[2], cosineMinusOne(meanRotation),
-                         std::sin(meanRotation));
+                         Kokkos::Experimental::sin(meanRotation));
 }
 
 /// Stored energy W = l/2 (EA Sigma^2 + GA_s Gamma^2 + EI K^2) [J].
@@ -159,7 +160,8 @@ KOKKOS_INLINE_FUNCTION void linkGradients(const LinkSection& link, const double 
 KOKKOS_INLINE_FUNCTION void linkGradients(const LinkSection& link, const double d[6],
                                           LinkGradients& out) {
   const double meanRotation = 0.5 * (d[2] + d[5]);
-  linkGradients(link, d, cosineMinusOne(meanRotation), std::sin(meanRotation), out);
+  linkGradients(link, d, cosineMinusOne(meanRotation), Kokkos::Experimental::sin(meanRotation),
+                out);
 }
 
 } // namespace detail
