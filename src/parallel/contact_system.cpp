@@ -141,7 +141,16 @@ void ContactSystem::setBrokenLinks(const std::vector<char>& broken) {
   std::sort(candidates_.begin() + listed, candidates_.end(), candidateOrder);
   std::inplace_merge(candidates_.begin(), candidates_.begin() + listed, candidates_.end(),
                      candidateOrder);
+  screenCandidates();
   brokenLink_ = broken;
+}
+
+void ContactSystem::screenCandidates() {
+  screens_.resize(candidates_.size());
+  for (std::size_t c = 0; c < candidates_.size(); ++c) {
+    const Candidate& candidate = candidates_[c];
+    screens_[c] = {candidate.i, candidate.j, candidate.gap, candidate.reach * candidate.reach};
+  }
 }
 
 void ContactSystem::setConstrainedDofs(const std::vector<char>& constrained) {
@@ -245,6 +254,7 @@ void ContactSystem::listCandidates() {
       }
   }
   std::sort(candidates_.begin(), candidates_.end(), candidateOrder);
+  screenCandidates();
   listed_ = trial_;
   moved_.assign(static_cast<std::size_t>(numSurface), 0.0);
   candidatesStale_ = false;
@@ -343,14 +353,16 @@ int ContactSystem::addForce(const Vector& d, Vector& force) {
     listCandidates();
 
   double potential = 0.0, dissipated = 0.0, touching = 0.0;
-  for (Candidate& candidate : candidates_) {
+  for (std::size_t c = 0; c < screens_.size(); ++c) {
+    const CandidateScreen& screen = screens_[c];
     // Projections on a fixed axis move by at most the vertices' displacements.
-    if (candidate.gap > moved_[candidate.i] + moved_[candidate.j])
+    if (screen.gap > moved_[screen.i] + moved_[screen.j])
       continue;
-    const double dx = centre_[candidate.j].x - centre_[candidate.i].x;
-    const double dy = centre_[candidate.j].y - centre_[candidate.i].y;
-    if (dx * dx + dy * dy >= candidate.reach * candidate.reach)
+    const double dx = centre_[screen.j].x - centre_[screen.i].x;
+    const double dy = centre_[screen.j].y - centre_[screen.i].y;
+    if (dx * dx + dy * dy >= screen.reachSquared)
       continue;
+    Candidate& candidate = candidates_[c];
     if (candidate.apart.margin > 0.0 && stillApart(candidate))
       continue;
     evaluatePair(candidate, potential, dissipated, touching);

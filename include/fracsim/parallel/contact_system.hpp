@@ -122,8 +122,17 @@ private:
   static bool candidateOrder(const Candidate& x, const Candidate& y) {
     return x.i < y.i || (x.i == y.i && x.j < y.j);
   }
+  /// What every step's first two tests of a candidate read, apart from the rest: the loop over
+  /// the candidates streams 24 bytes of each instead of its 112 (it went to loading them).
+  struct CandidateScreen {
+    int i = 0, j = 0;
+    double gap = -1.0;         ///< Candidate::gap
+    double reachSquared = 0.0; ///< Candidate::reach squared
+  };
   /// Lists the candidate pairs from the current centres (Verlet list with a skin).
   void listCandidates();
+  /// Makes screens_ the screens of candidates_, after any change of the list.
+  void screenCandidates();
   /// The force of a candidate pair at the trial state; keeps it when the cells touch, and sums
   /// its energies when this rank owns the first cell.
   void evaluatePair(Candidate& candidate, double& potential, double& dissipated, double& touching);
@@ -186,7 +195,8 @@ private:
   int touchingPairs_ = 0;                ///< touching pairs of the last addForce(), all ranks
   std::vector<int> binStart_, binCells_; ///< the grid of the last listing
   std::vector<Candidate> candidates_;
-  std::vector<double> listed_; ///< surface displacements when the candidates were listed
+  std::vector<CandidateScreen> screens_; ///< one per candidate, in the same order
+  std::vector<double> listed_;           ///< surface displacements when the candidates were listed
   bool candidatesStale_ = true;
   double skin_ = 0.0; ///< how much closer than their radii candidates are listed [m]
 };
