@@ -53,8 +53,38 @@ endif()
 find_package(MPI REQUIRED COMPONENTS C CXX)
 # The deprecated MPI C++ bindings are not used; skipping them silences their warnings.
 add_compile_definitions(OMPI_SKIP_MPICXX MPICH_SKIP_MPICXX)
-find_package(Trilinos REQUIRED COMPONENTS
-  Teuchos Kokkos Tpetra Thyra ThyraTpetraAdapters NOX Stratimikos Belos Amesos2 Ifpack2 MueLu Zoltan2)
+# Debian's Trilinos (Kokkos Serial), or one that scripts/build-trilinos installed with a threaded
+# Kokkos (docs/threads.md): then only that prefix is searched, so that Debian's is never mixed in.
+set(FRACSIM_TRILINOS_PREFIX "" CACHE PATH
+    "Prefix of a Trilinos 13.2 made by scripts/build-trilinos (empty: the system's)")
+set(fracsim_trilinos_components
+    Teuchos Kokkos Tpetra Thyra ThyraTpetraAdapters NOX Stratimikos Belos Amesos2 Ifpack2 MueLu
+    Zoltan2)
+if(FRACSIM_TRILINOS_PREFIX)
+  find_package(Trilinos REQUIRED COMPONENTS ${fracsim_trilinos_components}
+               PATHS ${FRACSIM_TRILINOS_PREFIX} NO_DEFAULT_PATH)
+else()
+  find_package(Trilinos REQUIRED COMPONENTS ${fracsim_trilinos_components})
+endif()
+message(STATUS "fracsim: Trilinos ${Trilinos_VERSION} from ${Trilinos_DIR}")
+# Whether its Kokkos runs threads (tests/cli_threads then runs), and with OpenMP, whose compiler
+# flag Trilinos' imported targets do not carry.
+set(FRACSIM_KOKKOS_THREADED OFF)
+set(fracsim_kokkos_openmp OFF)
+foreach(dir IN LISTS Trilinos_INCLUDE_DIRS)
+  if(EXISTS "${dir}/KokkosCore_config.h")
+    file(STRINGS "${dir}/KokkosCore_config.h" threaded REGEX "^#define KOKKOS_ENABLE_(OPENMP|THREADS)")
+    file(STRINGS "${dir}/KokkosCore_config.h" openmp REGEX "^#define KOKKOS_ENABLE_OPENMP")
+    if(threaded)
+      set(FRACSIM_KOKKOS_THREADED ON)
+    endif()
+    if(openmp)
+      set(fracsim_kokkos_openmp ON)
+    endif()
+    break()
+  endif()
+endforeach()
+message(STATUS "fracsim: Kokkos threaded: ${FRACSIM_KOKKOS_THREADED}")
 find_package(CGAL REQUIRED)
 # Trilinos was built against the OpenMPI HDF5; without this CMake mixes serial libraries in.
 set(HDF5_PREFER_PARALLEL ON)
@@ -72,6 +102,10 @@ find_package(GTest REQUIRED)
 add_library(fracsim_trilinos_headers INTERFACE)
 target_include_directories(fracsim_trilinos_headers SYSTEM INTERFACE
   ${Trilinos_INCLUDE_DIRS} ${Trilinos_TPL_INCLUDE_DIRS})
+if(fracsim_kokkos_openmp)
+  find_package(OpenMP REQUIRED COMPONENTS CXX)
+  target_link_libraries(fracsim_trilinos_headers INTERFACE OpenMP::OpenMP_CXX)
+endif()
 
 add_library(fracsim_warnings INTERFACE)
 target_compile_options(fracsim_warnings INTERFACE -Wall -Wextra -Wpedantic -Wshadow

@@ -58,8 +58,11 @@ fracsim_unit_test(checkpoint_test checkpoint_test.cpp)
 fracsim_unit_test(dof_map_test dof_map_test.cpp MPI)
 fracsim_unit_test(dof_layout_test dof_layout_test.cpp MPI)
 fracsim_unit_test(jacobian_graph_test jacobian_graph_test.cpp MPI)
-# Rows gathered node by node (threads, devices) give the bits of rows added as the links go.
+# Rows gathered node by node (threads, devices) give the bits of rows added as the links go,
+# which only one thread adds in link order: on a threaded Kokkos it runs on one (cli_threads
+# compares thread counts).
 fracsim_unit_test(link_rows_test link_rows_test.cpp MPI)
+set_property(TEST link_rows_test link_rows_test.np2 APPEND PROPERTY ENVIRONMENT OMP_NUM_THREADS=1)
 # The reduced decks of tests/regression against their stored key numbers (issue 6).
 fracsim_unit_test(regression_test regression_test.cpp MPI)
 # Output/Sensors against hand-worked values, and on 1 and 2 ranks.
@@ -124,6 +127,20 @@ add_test(NAME cli_two_ranks
                  -DWORK=${CMAKE_CURRENT_BINARY_DIR}/two_ranks
                  -P ${CMAKE_CURRENT_SOURCE_DIR}/cli_two_ranks.cmake)
 set_tests_properties(cli_two_ranks PROPERTIES PROCESSORS 2)
+# On a threaded Kokkos (docs/threads.md): 1 and 2 threads, on 1 and 2 ranks, give the same
+# outputs; explicit decks byte for byte, implicit and static ones (Belos on 2 ranks) to round-off.
+if(FRACSIM_KOKKOS_THREADED)
+  set(regression ${CMAKE_CURRENT_SOURCE_DIR}/regression)
+  add_test(NAME cli_threads
+           COMMAND ${CMAKE_COMMAND} -DFRACSIM=$<TARGET_FILE:fracsim>
+                   -DMPIEXEC=${MPIEXEC_EXECUTABLE} -DWORK=${CMAKE_CURRENT_BINARY_DIR}/threads
+                   "-DEXACT_DECKS=${CMAKE_CURRENT_SOURCE_DIR}/data/small_deck.xml;${regression}/scabbing.xml;${regression}/tension_square.xml;${regression}/impulse_elastic_explicit.xml"
+                   "-DROUNDED_DECKS=${PROJECT_SOURCE_DIR}/inputs/cantilever.xml;${regression}/impulse_elastic.xml;${regression}/impulse_elastic_newmark.xml;${regression}/impulse_elastic_hht.xml;${regression}/impulse_elastic_order2.xml"
+                   -DREL_TOLERANCE=1e-9 -DPYTHON=/usr/bin/python3
+                   -DCOMPARE=${CMAKE_CURRENT_SOURCE_DIR}/compare_csv.py
+                   -P ${CMAKE_CURRENT_SOURCE_DIR}/cli_threads.cmake)
+  set_tests_properties(cli_threads PROPERTIES PROCESSORS 2)
+endif()
 # Reliability under hostile use (issue 23): only fracsim's own results folders are replaced, one
 # run at a time; checkpoints are verified and fit their deck; a rank failing alone ends the run.
 add_test(NAME cli_results_folders
