@@ -45,7 +45,10 @@ KOKKOS_INLINE_FUNCTION void gatherDofs(const LinkEnds& ends, const Dofs& gathere
 }
 
 /// Adds a link's six force components to the rows of its owned nodes (ghost nodes' rows are
-/// another rank's).
+/// another rank's). Only where the kernels run on one thread (otherwise the rows are gathered
+/// by node): plain additions, since an atomic one costs a locked compare-and-swap loop per
+/// double wherever Kokkos has a threaded backend (a third of the one-thread rate of a build with
+/// OpenMP).
 template <class Force>
 KOKKOS_INLINE_FUNCTION void scatterForce(const LinkEnds& ends, int numOwned, const double local[6],
                                          const Force& f) {
@@ -54,7 +57,7 @@ KOKKOS_INLINE_FUNCTION void scatterForce(const LinkEnds& ends, int numOwned, con
     if (node >= numOwned)
       continue;
     for (int i = 0; i < 3; ++i)
-      Kokkos::atomic_add(&f(3 * node + i), local[3 * a + i]);
+      f(3 * node + i) += local[3 * a + i];
   }
 }
 

@@ -23,6 +23,8 @@
 #include <Sacado.hpp>
 #include <Teuchos_CommHelpers.hpp>
 
+#include <stdexcept>
+
 namespace fracsim {
 
 namespace {
@@ -95,9 +97,9 @@ struct TangentSink {
         blocks(k, e) = stiffness[e];
       return;
     }
-    for (int e = 0; e < 36; ++e)
+    for (int e = 0; e < 36; ++e) // one thread (scatterForce says why not atomically)
       if (offsets(k, e) >= 0)
-        Kokkos::atomic_add(&values(offsets(k, e)), stiffness[e]);
+        values(offsets(k, e)) += stiffness[e];
   }
 };
 
@@ -211,6 +213,9 @@ NodeIncidence nodeIncidence(const LocalLinks& links, int numOwned) {
 }
 
 void LinkSystem::gatherRowsByNode(bool byNode) {
+  if (!byNode && kernelsRunConcurrently())
+    throw std::logic_error("LinkSystem::gatherRowsByNode(false) with kernels on several threads: "
+                           "rows added as the links go would race");
   rowsByNode_ = byNode;
   if (!byNode) {
     incidence_ = {};

@@ -202,7 +202,7 @@ public:
   /// Whether the link kernels store each link's force (and tangent block) for the owned nodes
   /// to gather in link order (on), or add them to the rows as they go (off): the same bits
   /// either way. On by default where the kernels run concurrently, where adding as they go
-  /// would race or sum in a thread-dependent order (docs/parallel.md, "Threads").
+  /// would race or sum in a thread-dependent order (docs/threads.md), and off is refused there.
   void gatherRowsByNode(bool byNode);
   /// Whether gatherRowsByNode is on.
   bool rowsGatheredByNode() const { return rowsByNode_; }
