@@ -14,6 +14,7 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <cstdint>
 #include <cstring>
 #include <random>
 #include <vector>
@@ -60,14 +61,26 @@ std::vector<double> valuesOf(const CrsMatrix& m) {
   return std::vector<double>(local.values.data(), local.values.data() + local.values.extent(0));
 }
 
-/// Whether two arrays hold the same bits.
-bool sameBits(const std::vector<double>& a, const std::vector<double>& b) {
-  return a.size() == b.size() && std::memcmp(a.data(), b.data(), a.size() * sizeof(double)) == 0;
+/// The bits of a double.
+std::uint64_t bitsOf(double x) {
+  std::uint64_t bits = 0;
+  std::memcpy(&bits, &x, sizeof(bits));
+  return bits;
 }
 
 /// Whether two doubles are the same bits.
 bool sameBits(double a, double b) {
-  return std::memcmp(&a, &b, sizeof(double)) == 0;
+  return bitsOf(a) == bitsOf(b);
+}
+
+/// Whether two arrays hold the same bits.
+bool sameBits(const std::vector<double>& a, const std::vector<double>& b) {
+  if (a.size() != b.size())
+    return false;
+  for (std::size_t i = 0; i < a.size(); ++i)
+    if (!sameBits(a[i], b[i]))
+      return false;
+  return true;
 }
 
 /// What each kernel gives for the moved lattice with rows gathered by node or not.

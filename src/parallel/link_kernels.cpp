@@ -199,7 +199,7 @@ NodeIncidence nodeIncidence(const LocalLinks& links, int numOwned) {
   });
   // Copied into views that own their memory: the rows die with this function.
   auto onDevice = [](const std::vector<int>& values, const char* label) {
-    const Kokkos::View<int*, DeviceType> view(
+    Kokkos::View<int*, DeviceType> view(
         Kokkos::view_alloc(Kokkos::WithoutInitializing, std::string(label)), values.size());
     Kokkos::deep_copy(
         view, Kokkos::View<const int*, Kokkos::HostSpace, Kokkos::MemoryTraits<Kokkos::Unmanaged>>(

@@ -17,8 +17,10 @@ namespace fracsim {
 /// Whether the kernels run on more than one thread (or on a device): then sums and rows are
 /// put together in a second, ordered pass instead of as they go.
 inline bool kernelsRunConcurrently() {
-  return ExecutionSpace().concurrency() > 1 ||
-         !Kokkos::SpaceAccessibility<ExecutionSpace, Kokkos::HostSpace>::accessible;
+  // concurrency() is static in Kokkos 3.4 and a member in later Kokkos: called on an instance.
+  // NOLINTNEXTLINE(readability-static-accessed-through-instance)
+  const int threads = ExecutionSpace().concurrency();
+  return threads > 1 || !Kokkos::SpaceAccessibility<ExecutionSpace, Kokkos::HostSpace>::accessible;
 }
 
 namespace detail {
