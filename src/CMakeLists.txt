@@ -51,6 +51,7 @@ add_library(fracsim_core SHARED
   parallel/link_kernels.cpp
   parallel/link_system.cpp
   parallel/partition.cpp
+  parallel/rebalancing.cpp
   physics/contact.cpp
   physics/fracture.cpp
   physics/material.cpp

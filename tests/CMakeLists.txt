@@ -57,6 +57,7 @@ fracsim_unit_test(failure_test failure_test.cpp MPI)
 fracsim_unit_test(checkpoint_test checkpoint_test.cpp)
 fracsim_unit_test(dof_map_test dof_map_test.cpp MPI)
 fracsim_unit_test(dof_layout_test dof_layout_test.cpp MPI)
+fracsim_unit_test(rebalancing_test rebalancing_test.cpp MPI)
 fracsim_unit_test(jacobian_graph_test jacobian_graph_test.cpp MPI)
 # Rows gathered node by node (threads, devices) give the bits of rows added as the links go,
 # which only one thread adds in link order: on a threaded Kokkos it runs on one (cli_threads
@@ -121,6 +122,15 @@ add_test(NAME cli_restart_order2
                  -DSCHEME=Energy\ Decaying -DOTHER_SCHEME=Newmark -DRESTART_STEP=20
                  -DWORK=${CMAKE_CURRENT_BINARY_DIR}/restart_order2
                  -P ${CMAKE_CURRENT_SOURCE_DIR}/cli_restart.cmake)
+# Rebalancing (issue 21): repartitions on 2 ranks change no result, and a checkpoint after them
+# restarts.
+add_test(NAME cli_rebalancing
+         COMMAND ${CMAKE_COMMAND} -DFRACSIM=$<TARGET_FILE:fracsim> -DMPIEXEC=${MPIEXEC_EXECUTABLE}
+                 -DDECK=${CMAKE_CURRENT_SOURCE_DIR}/regression/scabbing.xml
+                 -DPYTHON=/usr/bin/python3 -DCOMPARE=${CMAKE_CURRENT_SOURCE_DIR}/compare_csv.py
+                 -DWORK=${CMAKE_CURRENT_BINARY_DIR}/rebalancing
+                 -P ${CMAKE_CURRENT_SOURCE_DIR}/cli_rebalancing.cmake)
+set_tests_properties(cli_rebalancing PROPERTIES PROCESSORS 2)
 add_test(NAME cli_two_ranks
          COMMAND ${CMAKE_COMMAND} -DFRACSIM=$<TARGET_FILE:fracsim> -DMPIEXEC=${MPIEXEC_EXECUTABLE}
                  -DDECK=${CMAKE_CURRENT_SOURCE_DIR}/data/small_deck.xml

@@ -21,6 +21,7 @@
 #include "fracsim/parallel/partition.hpp"
 #include "fracsim/time/fracture_state.hpp"
 #include "fracsim/time/time_loop.hpp"
+#include "fracsim/time/time_settings.hpp"
 
 #include <Teuchos_DefaultMpiComm.hpp>
 
@@ -56,7 +57,7 @@ void checkRestart(const Checkpoint& restart, const Model& model,
     for (std::size_t k = 0; k < differing.size(); ++k)
       lists += (k == 0 ? "" : k + 1 == differing.size() ? " and " : ", ") + differing[k];
     throw InputError("--restart: the checkpoint '" + path + "' was written under another " + lists +
-                     " than this deck's (a restart may change Output only)");
+                     " than this deck's (a restart may change Output and Rebalancing only)");
   }
 }
 
@@ -118,17 +119,25 @@ int runParsedDeck(const Teuchos::ParameterList& deck, const std::string& deckNam
   OutputDirectory directory(model.output.directory, kDeckRoot + "/Output/Directory", comm,
                             restartFolder);
   const auto teuchosComm = Teuchos::rcp(new Teuchos::MpiComm<int>(comm));
-  const auto owner = coordinateBisection(model.lattice, teuchosComm->getSize());
-  LinkSystem system(model.lattice, model.material, owner, teuchosComm);
-  system.setRunTimes(&times);
-  system.enableContact(model.contact, model.fracture.enabled);
+  // The link system and fracture state of one partition of the cells: built again on new owners
+  // when the run repartitions (Rebalancing).
+  std::unique_ptr<LinkSystem> system;
+  std::unique_ptr<FractureState> fracture;
+  const auto partitionOnto = [&](const std::vector<int>& owner) {
+    fracture.reset();
+    system.reset(); // before the next one takes its memory
+    system = std::make_unique<LinkSystem>(model.lattice, model.material, owner, teuchosComm);
+    system->setRunTimes(&times);
+    system->enableContact(model.contact, model.fracture.enabled);
+  };
+  partitionOnto(coordinateBisection(model.lattice, teuchosComm->getSize()));
 
   if (root)
     writeDeckFile(model.deck, directory.file("deck.xml"));
-  RunOutput output(model.lattice, model.output, directory, system.ownedNodes(), system.ownedLinks(),
-                   comm);
+  RunOutput output(model.lattice, model.output, directory, system->ownedNodes(),
+                   system->ownedLinks(), comm);
   output.setRunTimes(&times);
-  FractureState fracture(model.fracture, model.lattice, system);
+  fracture = std::make_unique<FractureState>(model.fracture, model.lattice, *system);
   Progress progress(root ? progressStream : nullptr, inPlace);
   try {
     if (restart) {
@@ -144,13 +153,47 @@ int runParsedDeck(const Teuchos::ParameterList& deck, const std::string& deckNam
                                    std::filesystem::copy_options::overwrite_existing);
       directory.sourceCarriedOver();
     }
-    RunContext run{model.time, model.lattice, model.conditions, model.output,  system,     output,
-                   fracture,   log,           progress,         restart.get(), fingerprint};
-    times.stop();
-    TimeLoop(run, stepper).run();
-    output.finish(fracture.broken(), fracture.breakTime());
-    if (root && fracture.enabled())
-      log << "fracsim: " << std::count(fracture.broken().begin(), fracture.broken().end(), 1)
+    const Checkpoint* resume = restart.get();
+    std::unique_ptr<Repartition> repartition;
+    for (;;) {
+      RunContext run{model.time,
+                     model.lattice,
+                     model.conditions,
+                     model.output,
+                     *system,
+                     output,
+                     *fracture,
+                     log,
+                     progress,
+                     resume,
+                     fingerprint,
+                     &model.rebalancing,
+                     repartition != nullptr};
+      times.stop();
+      auto next = TimeLoop(run, *model.stepper).run();
+      if (!next)
+        break;
+      // A repartition goes on from the state reached, as a restart on the new owners would.
+      times.start(RunTimes::SetUp);
+      const double begun = times.elapsed();
+      repartition = std::move(next);
+      partitionOnto(repartition->owner);
+      output.repartition(system->ownedNodes(), system->ownedLinks(), repartition->state.step,
+                         repartition->state.time, model.output.interval * repartition->state.dt);
+      fracture = std::make_unique<FractureState>(model.fracture, model.lattice, *system);
+      model.stepper = createStepper(model.deck.sublist("Time Integrator"));
+      resume = &repartition->state;
+      if (root)
+        log << "fracsim: repartitioned after step " << repartition->state.step
+            << " (t = " << repartition->state.time << " s): the ranks' work over "
+            << repartition->windowSteps << " steps was " << repartition->imbalance
+            << " times balanced work; " << repartition->movedCells << " cells changed owner, for "
+            << 100.0 * repartition->predictedGain << " % less work a step (in "
+            << times.elapsed() - begun << " s)\n";
+    }
+    output.finish(fracture->broken(), fracture->breakTime());
+    if (root && fracture->enabled())
+      log << "fracsim: " << std::count(fracture->broken().begin(), fracture->broken().end(), 1)
           << " of " << model.lattice.numLinks() << " links broke\n";
     directory.commit();
   } catch (...) {

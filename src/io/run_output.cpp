@@ -22,11 +22,11 @@ struct RunOutput::Impl {
   RunTimes* times = nullptr;
   MPI_Comm comm;
   int rank = 0;
-  const std::vector<int>& ownedNodes; ///< the caller's, which outlive the output
-  const std::vector<int>& ownedLinks;
+  const std::vector<int>* ownedNodes; ///< the caller's, which outlive the output
+  const std::vector<int>* ownedLinks;
   std::vector<int> ownedPosition;
   std::vector<int> degree; ///< links per node, for the damage field
-  FieldWriter fields;
+  std::unique_ptr<FieldWriter> fields;
   EnergyHistory energy;
   TrackedHistory tracked;
   std::unique_ptr<CsvFile> forceDisplacement;
@@ -37,10 +37,11 @@ struct RunOutput::Impl {
 
   Impl(const Lattice& l, const OutputSettings& o, const OutputDirectory& directory,
        const std::vector<int>& nodes, const std::vector<int>& links, MPI_Comm c, int r)
-      : lattice(l), settings(o), comm(c), rank(r), ownedNodes(nodes), ownedLinks(links),
+      : lattice(l), settings(o), comm(c), rank(r), ownedNodes(&nodes), ownedLinks(&links),
         ownedPosition(ownedPositions(nodes, l.numNodes())),
         degree(static_cast<std::size_t>(l.numNodes()), 0),
-        fields(c, directory.file("fields.h5"), directory.file("fields.xdmf"), l, nodes, links),
+        fields(std::make_unique<FieldWriter>(c, directory.file("fields.h5"),
+                                             directory.file("fields.xdmf"), l, nodes, links)),
         energy(directory.file("energy.csv"), r == 0),
         tracked(directory.file("tracked.csv"), r == 0), linksPath(directory.file("links.csv")),
         outputDirectory(directory) {
@@ -76,6 +77,13 @@ struct RunOutput::Impl {
                   comm);
     return values;
   }
+
+  /// Carries the field steps of `previous` up to step `untilStep` at time `until` (the output steps
+  /// every `period` seconds) into this run's folder: the steps of its fields.h5 move to
+  /// fields_until_step_<untilStep>.h5 (copied from another run's folder, renamed in this one),
+  /// those of earlier restarts keep their files, and fields.xdmf begins with them all (rank 0
+  /// moves the files; collective).
+  void carryFields(const std::string& previous, int untilStep, double until, double period);
 };
 
 namespace {
@@ -147,29 +155,65 @@ void RunOutput::continueFrom(const std::string& previous, int untilStep, double 
                     fs::copy_options::overwrite_existing);
     ++s.nextSnapshot;
   }
-  if (fs::exists(from / "fields.xdmf")) {
-    // The previous run's own steps move to a file named by the restart step; those of earlier
-    // restarts keep their names, so a chain of restarts is still one series. (A restart that
-    // failed before its first step has no steps of its own: its fields.h5 is not copied.)
-    const std::string ownCopy = "fields_until_step_" + std::to_string(untilStep) + ".h5";
+  s.carryFields(previous, untilStep, until, fieldPeriod);
+  MPI_Barrier(s.comm);
+}
+
+void RunOutput::Impl::carryFields(const std::string& previous, int untilStep, double until,
+                                  double period) {
+  namespace fs = std::filesystem;
+  const fs::path from(previous);
+  if (!fs::exists(from / "fields.xdmf"))
+    return;
+  // The previous steps' own file is named by the step they end at; those of earlier restarts
+  // keep their names, so a chain of restarts is still one series. (A restart that failed
+  // before its first step has no steps of its own: its fields.h5 is not carried.)
+  const std::string ownCopy = "fields_until_step_" + std::to_string(untilStep) + ".h5";
+  const fs::path here = fs::path(outputDirectory.file("fields.h5")).parent_path();
+  const bool sameFolder = fs::equivalent(from, here);
+  std::string xdmf;
+  {
     std::ifstream in(from / "fields.xdmf");
-    const std::string xdmf((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
-    bool usesOwn = false;
-    const std::string grids = continuedGrids(xdmf, until, fieldPeriod, ownCopy, usesOwn);
-    if (s.rank == 0) {
+    xdmf.assign(std::istreambuf_iterator<char>(in), std::istreambuf_iterator<char>());
+  }
+  bool usesOwn = false;
+  const std::string grids = continuedGrids(xdmf, until, period, ownCopy, usesOwn);
+  // Every rank has read the series before rank 0 moves its files.
+  MPI_Barrier(comm);
+  if (rank == 0) {
+    if (!sameFolder)
       for (const auto& entry : fs::directory_iterator(from)) {
         const std::string name = entry.path().filename().string();
         if (name.rfind("fields_until_step_", 0) == 0 && !(usesOwn && name == ownCopy))
-          fs::copy_file(entry.path(), s.outputDirectory.file(name),
+          fs::copy_file(entry.path(), outputDirectory.file(name),
                         fs::copy_options::overwrite_existing);
       }
-      if (usesOwn)
-        fs::copy_file(from / "fields.h5", s.outputDirectory.file(ownCopy),
-                      fs::copy_options::overwrite_existing);
-    }
-    s.fields.continueSeries(grids);
+    if (usesOwn && sameFolder)
+      fs::rename(from / "fields.h5", outputDirectory.file(ownCopy));
+    else if (usesOwn)
+      fs::copy_file(from / "fields.h5", outputDirectory.file(ownCopy),
+                    fs::copy_options::overwrite_existing);
   }
-  MPI_Barrier(s.comm);
+  MPI_Barrier(comm);
+  if (!fields)
+    fields = std::make_unique<FieldWriter>(comm, outputDirectory.file("fields.h5"),
+                                           outputDirectory.file("fields.xdmf"), lattice,
+                                           *ownedNodes, *ownedLinks);
+  fields->continueSeries(grids);
+}
+
+void RunOutput::repartition(const std::vector<int>& ownedNodes, const std::vector<int>& ownedLinks,
+                            int untilStep, double until, double fieldPeriod) {
+  Impl& s = *impl_;
+  // fields.h5 holds its rows in the order of the owners: the steps so far keep theirs, in the
+  // file of the steps until now, and a new fields.h5 takes the new owners' rows from here.
+  s.fields.reset();
+  s.ownedNodes = &ownedNodes;
+  s.ownedLinks = &ownedLinks;
+  s.ownedPosition = ownedPositions(ownedNodes, s.lattice.numNodes());
+  if (s.sensors)
+    s.sensors->repartition();
+  s.carryFields(s.outputDirectory.file(""), untilStep, until, fieldPeriod);
 }
 
 void RunOutput::setRunTimes(RunTimes* times) {
@@ -191,13 +235,13 @@ void RunOutput::write(const StepState& state) {
   if (!state.fields)
     return;
   const Lattice& lattice = s.lattice;
-  const std::size_t n = s.ownedNodes.size();
+  const std::size_t n = s.ownedNodes->size();
   FieldStep step;
   step.time = state.time;
   step.displacement = state.displacement;
   step.velocity = state.velocity;
   step.damage.assign(n, 0.0);
-  step.linkBroken.assign(s.ownedLinks.size(), 0);
+  step.linkBroken.assign(s.ownedLinks->size(), 0);
   if (state.linkBroken != nullptr) {
     std::vector<int> brokenAt(static_cast<std::size_t>(lattice.numNodes()), 0);
     for (int k = 0; k < lattice.numLinks(); ++k)
@@ -206,13 +250,13 @@ void RunOutput::write(const StepState& state) {
         ++brokenAt[lattice.linkNode2[k]];
       }
     for (std::size_t i = 0; i < n; ++i) {
-      const int node = s.ownedNodes[i];
+      const int node = (*s.ownedNodes)[i];
       step.damage[i] = s.degree[node] ? static_cast<double>(brokenAt[node]) / s.degree[node] : 0.0;
     }
-    for (std::size_t i = 0; i < s.ownedLinks.size(); ++i)
-      step.linkBroken[i] = (*state.linkBroken)[s.ownedLinks[i]] ? 1 : 0;
+    for (std::size_t i = 0; i < s.ownedLinks->size(); ++i)
+      step.linkBroken[i] = (*state.linkBroken)[(*s.ownedLinks)[i]] ? 1 : 0;
   }
-  s.fields.write(step);
+  s.fields->write(step);
   s.energy.write(state.time, state.energy);
 
   // Crack pictures at the first output step at or after each Snapshot Time (lattices with

@@ -100,9 +100,6 @@ struct SensorHistory::Impl {
       offset.push_back(fixedValues);
       switch (sensor.type) {
       case SensorType::Reaction:
-        reactionRows[k] = reactionSensorRows(sensor, ownedPosition);
-        fixedValues += 3;
-        break;
       case SensorType::Displacement:
         fixedValues += 3;
         break;
@@ -114,6 +111,14 @@ struct SensorHistory::Impl {
         break;
       }
     }
+    findReactionRows();
+  }
+
+  /// The owned rows of every Reaction sensor, from ownedPosition.
+  void findReactionRows() {
+    for (std::size_t k = 0; k < sensors.size(); ++k)
+      if (sensors[k].type == SensorType::Reaction)
+        reactionRows[k] = reactionSensorRows(sensors[k], ownedPosition);
   }
 
   /// Adds the displacement u, v, psi of `node` at buffer[at..at+3) when this rank owns it.
@@ -169,6 +174,10 @@ std::string SensorHistory::header(const std::vector<SensorSettings>& sensors,
   for (const auto& column : sensorColumns(sensors))
     line += "," + column;
   return line;
+}
+
+void SensorHistory::repartition() {
+  impl_->findReactionRows();
 }
 
 void SensorHistory::write(const StepState& state) {

@@ -7,6 +7,7 @@
 #include "fracsim/loads/conditions.hpp"
 #include "fracsim/model/deck_text.hpp"
 #include "fracsim/model/ensemble_settings.hpp"
+#include "fracsim/parallel/rebalancing.hpp"
 #include "fracsim/physics/parameter_lists.hpp"
 #include "fracsim/time/time_settings.hpp"
 
@@ -29,6 +30,7 @@ Teuchos::RCP<Teuchos::ParameterList> fracsimValidParameters() {
   valid->set("Initial Conditions", initialConditionsValidParameters());
   valid->set("Time Integrator", timeIntegratorValidParameters());
   valid->set("Output", outputValidParameters());
+  valid->set("Rebalancing", rebalancingValidParameters());
   // Through sublist(): set() drops the doc string of a list, which marks this one optional.
   valid->sublist("Ensemble", false,
                  kOptional + "Runs the deck as an ensemble of realisations with shifted seeds, "

@@ -1,5 +1,6 @@
 #include "fracsim/model/model.hpp"
 
+#include "fracsim/base/errors.hpp"
 #include "fracsim/geometry/geometry_source.hpp"
 #include "fracsim/model/input_deck.hpp"
 #include "fracsim/physics/parameter_lists.hpp"
@@ -34,6 +35,12 @@ Model setUpModel(Teuchos::ParameterList deck, const std::string& deckDirectory) 
       readSensorSettings(deck.sublist("Output").sublist("Sensors"), model.lattice, model.conditions,
                          kDeckRoot + "/Output/Sensors");
   model.output.loadFactorColumn = model.stepper->traits().findsLoadFactor;
+  model.rebalancing = readRebalanceSettings(deck.sublist("Rebalancing"));
+  // A repartition goes on from the state reached as a restart does.
+  if (model.rebalancing.enabled && !model.stepper->traits().restartable)
+    throw InputError(kDeckRoot + "/Rebalancing/Enabled: the " + model.time.type +
+                     " scheme cannot repartition its cells (it does not restart from a state); "
+                     "rebalancing is for the dynamic schemes");
   model.deck = deck; // a copy: Teuchos::ParameterList has no move assignment
   model.deck.setName(kDeckRoot);
   return model;

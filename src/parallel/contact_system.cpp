@@ -495,6 +495,13 @@ bool ContactSystem::stillApart(const Candidate& candidate) const {
   return margin + along - turned > 1.0e-3 * margin;
 }
 
+void ContactSystem::countTouchingPairs(std::vector<int>& perNode) const {
+  for (const Pair& pair : pairs_)
+    for (const int node : {pair.a, pair.b})
+      if (owner_[node] == rank_)
+        ++perNode[static_cast<std::size_t>(node)];
+}
+
 int ContactSystem::addForce(const Vector& d, Vector& force) {
   pairs_.clear();
   potential_ = lastDissipation_ = 0.0;

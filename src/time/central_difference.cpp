@@ -184,7 +184,7 @@ public:
     }
     const int steps = Dynamics::stepsFor(run.time.finalTime, dt);
     dt_ = run.time.finalTime / steps;
-    if (run.system.comm()->getRank() == 0)
+    if (run.system.comm()->getRank() == 0 && !run.repartitioned)
       run.log << "fracsim: central difference, " << steps << " steps of " << dt_
               << " s (critical step " << critical << " s)\n";
 

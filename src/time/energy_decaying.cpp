@@ -194,7 +194,7 @@ public:
       nominal_ = makeSubStep(0.5 * dt_, false);
       nominalSecond_ = makeSubStep(0.5 * dt_, true);
     }
-    if (run.system.comm()->getRank() == 0) {
+    if (run.system.comm()->getRank() == 0 && !run.repartitioned) {
       if (order_ == 1)
         run.log << "fracsim: energy decaying (" << internalForceName_ << ", alpha1 " << alpha1_
                 << ", alpha2 " << alpha2_ << "), " << steps << " steps of " << dt_ << " s\n";

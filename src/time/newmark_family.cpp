@@ -104,7 +104,7 @@ StepPlan NewmarkFamily::initialize(RunContext& run, MotionState& state) {
     *vector = std::make_unique<Vector>(map);
   nominal_ = std::make_unique<NewmarkStep>(*dynamics_, state, run.system, coefficients_, dt_);
   const NewmarkCoefficients& k = coefficients_;
-  if (run.system.comm()->getRank() == 0)
+  if (run.system.comm()->getRank() == 0 && !run.repartitioned)
     run.log << "fracsim: " << name_ << " (alpha " << k.alpha << ", beta " << k.beta << ", gamma "
             << k.gamma << "), " << steps << " steps of " << dt_ << " s\n";
   return {steps, dt_};

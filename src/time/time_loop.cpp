@@ -13,16 +13,27 @@
 #include "fracsim/time/fracture_state.hpp"
 #include "fracsim/time/time_settings.hpp"
 
+#include <mpi.h>
+
 #include <cmath>
 #include <ostream>
 #include <sstream>
 
 namespace fracsim {
 
-TimeLoop::TimeLoop(RunContext& run, Stepper& stepper)
-    : run_(run), stepper_(stepper), traits_(stepper.traits()), state_(run.system) {}
+namespace {
 
-void TimeLoop::run() {
+/// The settings of a run that never repartitions.
+const RebalanceSettings kNoRebalancing;
+
+} // namespace
+
+TimeLoop::TimeLoop(RunContext& run, Stepper& stepper)
+    : run_(run), stepper_(stepper), traits_(stepper.traits()), state_(run.system),
+      monitor_(run.rebalancing != nullptr ? *run.rebalancing : kNoRebalancing,
+               run.system.mpiComm()) {}
+
+std::unique_ptr<Repartition> TimeLoop::run() {
   plan_ = stepper_.initialize(run_, state_);
   // A restart takes the state after its step instead (the histories up to it are copied).
   int first = 0;
@@ -36,7 +47,10 @@ void TimeLoop::run() {
       initialEnergy_ = currentEnergy().held();
     write(0, stepper_.stepTime(0));
   }
-  run_.progress.start(plan_.steps, stepper_.stepTime(plan_.steps));
+  // A repartitioned run goes on with the progress of its first partition.
+  if (!run_.repartitioned)
+    run_.progress.start(plan_.steps, stepper_.stepTime(plan_.steps));
+  monitor_.start(first, ownWork(false));
   int last = plan_.steps;
   for (int n = first; n < plan_.steps; ++n) {
     const double next = stepper_.stepTime(n + 1);
@@ -55,10 +69,62 @@ void TimeLoop::run() {
       last = n + 1;
       break;
     }
+    if (n + 1 < plan_.steps && monitor_.windowEnds(n + 1) && monitor_.due(n + 1, ownWork(true)))
+      if (auto repartitioned = repartition(n + 1, next))
+        return repartitioned;
   }
   run_.progress.finish();
   if (run_.system.comm()->getRank() == 0)
     stepper_.finish(run_.log, last, cutSteps_);
+  return nullptr;
+}
+
+RankWork TimeLoop::ownWork(bool withCounts) const {
+  RankWork work;
+  if (const RunTimes* times = run_.system.runTimes()) {
+    work.linkSeconds = times->seconds(RunTimes::Forces) + times->seconds(RunTimes::Solve) +
+                       times->seconds(RunTimes::Fracture);
+    work.contactSeconds = times->seconds(RunTimes::Contact);
+  }
+  if (!withCounts)
+    return work;
+  const auto& broken = run_.fracture.broken();
+  for (const int k : run_.system.localLinks())
+    if (!broken[static_cast<std::size_t>(k)])
+      work.links += 1.0;
+  if (const ContactSystem* contact = run_.system.contact())
+    work.touching = contact->numEvaluatedPairs();
+  return work;
+}
+
+std::unique_ptr<Repartition> TimeLoop::repartition(int step, double t) const {
+  const Lattice& lattice = run_.lattice;
+  std::vector<int> touching(static_cast<std::size_t>(lattice.numNodes()), 0);
+  if (const ContactSystem* contact = run_.system.contact())
+    contact->countTouchingPairs(touching);
+  MPI_Allreduce(MPI_IN_PLACE, touching.data(), static_cast<int>(touching.size()), MPI_INT, MPI_SUM,
+                run_.system.mpiComm());
+  auto next = std::make_unique<Repartition>();
+  const auto work = nodeWork(lattice, run_.fracture.broken(), touching, monitor_.lastWindow(),
+                             monitor_.lastWindowSteps());
+  next->owner = repartitionedOwner(lattice, run_.system.gatherGlobal(state_.displacement), work,
+                                   run_.system.comm()->getSize());
+  const std::vector<int>& owner = run_.system.owner();
+  for (std::size_t i = 0; i < owner.size(); ++i)
+    next->movedCells += owner[i] != next->owner[i] ? 1 : 0;
+  // Worth a rebuild and a new fields file only when the weights promise a shorter step (Least
+  // Gain). Every rank computed the same owners from the same values: they agree without a
+  // message.
+  const int parts = run_.system.comm()->getSize();
+  const double now = slowestPhases(owner, work, parts);
+  const double then = slowestPhases(next->owner, work, parts);
+  next->predictedGain = now > 0.0 ? 1.0 - then / now : 0.0;
+  if (next->movedCells == 0 || next->predictedGain < monitor_.settings().leastGain)
+    return nullptr;
+  next->state = currentState(step, t);
+  next->imbalance = monitor_.lastImbalance();
+  next->windowSteps = monitor_.lastWindowSteps();
+  return next;
 }
 
 void TimeLoop::advance(int step, double t, double h) {
@@ -204,6 +270,13 @@ void TimeLoop::checkpointOrStop(int step, double t) {
 
 void TimeLoop::writeCheckpoint(int step, double t) const {
   TimedScope timed(run_.system.runTimes(), RunTimes::Output);
+  const Checkpoint checkpoint = currentState(step, t);
+  if (run_.system.comm()->getRank() == 0)
+    fracsim::writeCheckpoint(run_.outputs.path("checkpoint.h5"), checkpoint);
+  run_.system.comm()->barrier();
+}
+
+Checkpoint TimeLoop::currentState(int step, double t) const {
   const LinkSystem& system = run_.system;
   Checkpoint checkpoint;
   checkpoint.scheme = traits_.name;
@@ -229,9 +302,7 @@ void TimeLoop::writeCheckpoint(int step, double t) const {
     checkpoint.contactDissipated = contact->dissipated();
   }
   stepper_.save(checkpoint);
-  if (system.comm()->getRank() == 0)
-    fracsim::writeCheckpoint(run_.outputs.path("checkpoint.h5"), checkpoint);
-  system.comm()->barrier();
+  return checkpoint;
 }
 
 int TimeLoop::restoreShared(const Checkpoint& checkpoint) {
@@ -253,7 +324,7 @@ int TimeLoop::restoreShared(const Checkpoint& checkpoint) {
   state_.energy.numerical = checkpoint.numerical;
   initialEnergy_ = checkpoint.initialEnergy;
   startUpError_ = checkpoint.startUpError;
-  if (system.comm()->getRank() == 0)
+  if (system.comm()->getRank() == 0 && !run_.repartitioned)
     run_.log << "fracsim: restarting after step " << checkpoint.step << " (t = " << checkpoint.time
              << " s)\n";
   return checkpoint.step;

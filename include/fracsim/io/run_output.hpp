@@ -67,6 +67,13 @@ public:
   void continueFrom(const std::string& previous, int untilStep, double until, double fieldPeriod,
                     double trackedPeriod);
 
+  /// Goes on with the nodes and links a repartition gave this rank (which must outlive it, as
+  /// the first ones), after step `untilStep` at time `until` [s]: fields.h5 becomes
+  /// fields_until_step_<untilStep>.h5 and a new fields.h5 takes the new owners' rows, one
+  /// series in fields.xdmf (the output steps every `fieldPeriod` seconds), as a restart on
+  /// them would have it; the histories go on in their files (collective).
+  void repartition(const std::vector<int>& ownedNodes, const std::vector<int>& ownedLinks,
+                   int untilStep, double until, double fieldPeriod);
   /// The path of file `name` in the run's results folder.
   std::string path(const std::string& name) const;
 

@@ -69,6 +69,10 @@ public:
   /// sensorColumns().
   static std::string header(const std::vector<SensorSettings>& sensors, bool loadFactorColumn);
 
+  /// Takes the owned positions given at construction as they are now (a repartition changed
+  /// them).
+  void repartition();
+
   /// Appends the row of one step (collective).
   void write(const StepState& state);
 

@@ -6,6 +6,7 @@
 #include "fracsim/geometry/lattice.hpp"
 #include "fracsim/io/output_settings.hpp"
 #include "fracsim/loads/conditions.hpp"
+#include "fracsim/parallel/rebalancing.hpp"
 #include "fracsim/physics/contact.hpp"
 #include "fracsim/physics/fracture.hpp"
 #include "fracsim/physics/material.hpp"
@@ -31,6 +32,7 @@ struct Model {
   TimeSettings time;
   std::unique_ptr<Stepper> stepper; ///< the scheme of Time Integrator/Type, its settings read
   OutputSettings output;
+  RebalanceSettings rebalancing; ///< when a run on several ranks repartitions its cells
 };
 
 /// Validates `deck` and resolves it into a model (relative geometry files resolve against

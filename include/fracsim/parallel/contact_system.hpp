@@ -100,6 +100,12 @@ public:
   /// Number of surface cells this rank sees: all of them on one rank; on several, its own and
   /// the others' within the search distance of them at the last listing (its halo).
   int numViewedCells() const { return static_cast<int>(surface_.size()); }
+  /// Touching pairs this rank evaluated at the last addForce() (a pair between two ranks' cells
+  /// is evaluated on both).
+  int numEvaluatedPairs() const { return static_cast<int>(pairs_.size()); }
+  /// Adds 1 at each owned cell of every touching pair of the last addForce() (`perNode` has one
+  /// count per global node): contact's share of a repartition's weights.
+  void countTouchingPairs(std::vector<int>& perNode) const;
 
 private:
   /// One pair found by the last addForce(): its global nodes, indices into the surface arrays,

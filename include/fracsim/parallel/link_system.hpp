@@ -52,6 +52,8 @@ public:
   const DofLayout& layout() const { return layout_; }
   /// The links this rank computes, as the kernels read them.
   const LocalLinks& links() const { return links_; }
+  /// The rank of every node, as given.
+  const std::vector<int>& owner() const { return owner_; }
   /// The prescribed dofs as setConstrainedDofs() set them.
   const DofConstraints& constraints() const { return constraints_; }
   /// The Jacobian graph and the tangent offsets.

@@ -4,6 +4,7 @@
 
 #include "fracsim/geometry/lattice.hpp"
 
+#include <cstdint>
 #include <vector>
 
 namespace fracsim {
@@ -13,6 +14,16 @@ namespace fracsim {
 /// the partition depends on nothing but the lattice and the number of parts).
 std::vector<int> coordinateBisection(const Lattice& lattice, int parts);
 
+/// The owner of every point: the same bisection of `points`, each cut where the weights on its
+/// two sides are as the parts they hold (with unit weights, coordinateBisection's partition);
+/// with `secondWeights` (one per point, or empty), weights of a second phase of a step that the
+/// ranks synchronise after, each cut where the larger part's work per part of the one phase plus
+/// that of the other is least. Weights at least 1 (the second's at least 0); every part gets a
+/// point when there are as many points as parts. What a repartition of the cells' current
+/// centres by their work gives (docs/parallel.md, "Rebalancing").
+std::vector<int> weightedBisection(const std::vector<Point2>& points,
+                                   const std::vector<std::int64_t>& weights,
+                                   const std::vector<std::int64_t>& secondWeights, int parts);
 /// The sorted ids of the nodes that `owner` gives to `rank`.
 std::vector<int> nodesOwnedBy(const std::vector<int>& owner, int rank);
 

@@ -15,6 +15,7 @@ struct Checkpoint;
 struct Conditions;
 struct Lattice;
 struct OutputSettings;
+struct RebalanceSettings;
 struct TimeSettings;
 class FractureState;
 class LinkSystem;
@@ -35,6 +36,11 @@ struct RunContext {
   const Checkpoint* restart = nullptr; ///< the state to continue from (--restart), or null
   /// What in the deck defines the state, written into every checkpoint (deckFingerprint).
   std::vector<ListFingerprint> deckFingerprint;
+  /// When the run repartitions its cells (null: never).
+  const RebalanceSettings* rebalancing = nullptr;
+  /// Whether `restart` is this run's own state on its previous partition (a repartition): the
+  /// run goes on without announcing its plan again.
+  bool repartitioned = false;
 };
 
 /// The state of the owned dofs that every scheme advances and the time loop writes, checks and

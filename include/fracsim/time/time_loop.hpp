@@ -3,13 +3,27 @@
 // steps with their cutting, the output steps, the energy-balance check, checkpoints, stop
 // signals and progress. The scheme itself is a Stepper.
 
+#include "fracsim/io/checkpoint.hpp"
+#include "fracsim/parallel/rebalancing.hpp"
 #include "fracsim/time/run_context.hpp"
 #include "fracsim/time/stepper.hpp"
 
 #include <functional>
+#include <memory>
 #include <string>
+#include <vector>
 
 namespace fracsim {
+
+/// Where a run stopped to repartition its cells, and onto which owners it goes on.
+struct Repartition {
+  Checkpoint state;           ///< the state after the last step taken, as a checkpoint holds it
+  std::vector<int> owner;     ///< the new rank of every node
+  double imbalance = 1.0;     ///< the last window's (ImbalanceMonitor::lastImbalance())
+  int windowSteps = 0;        ///< the steps of that window
+  int movedCells = 0;         ///< cells whose owner changes
+  double predictedGain = 0.0; ///< the fraction of a step's work the weights say it saves
+};
 
 /// Runs a stepper from t = 0 (or a checkpoint) to Final Time.
 class TimeLoop {
@@ -19,7 +33,9 @@ public:
 
   /// Takes every step, writing the output steps; throws SolutionError when a step cannot be
   /// completed and Interrupted when a signal asked to stop, after writing the state reached.
-  void run();
+  /// Returns null at Final Time, or where the run stops to be repartitioned (Rebalancing) to go
+  /// on, on the new owners, from the state returned.
+  std::unique_ptr<Repartition> run();
 
   /// The steps of the run (after run()).
   const StepPlan& plan() const { return plan_; }
@@ -56,6 +72,15 @@ private:
   void checkpointOrStop(int step, double t);
   /// Writes checkpoint.h5 of the state after step `step` at time t (collective).
   void writeCheckpoint(int step, double t) const;
+  /// The state after step `step` at time t, as checkpoint.h5 holds it, on every rank
+  /// (collective).
+  Checkpoint currentState(int step, double t) const;
+  /// This rank's own work so far (Rebalancing), with the links and touching pairs it computes
+  /// when `withCounts`.
+  RankWork ownWork(bool withCounts) const;
+  /// After step `step` at time t, at the end of a Rebalancing window whose work drifted apart:
+  /// the state and the new owners, or null when the weights give the same owners (collective).
+  std::unique_ptr<Repartition> repartition(int step, double t) const;
 
   RunContext& run_;
   Stepper& stepper_;
@@ -67,6 +92,7 @@ private:
   /// outside the balance (the impulse of the supports at t = 0 has no reaction to book) [J].
   double startUpError_ = 0.0;
   int cutSteps_ = 0; ///< steps taken in sub-steps so far
+  ImbalanceMonitor monitor_;
 };
 
 } // namespace fracsim
