@@ -127,6 +127,7 @@ add_test(NAME cli_restart_order2
 add_test(NAME cli_rebalancing
          COMMAND ${CMAKE_COMMAND} -DFRACSIM=$<TARGET_FILE:fracsim> -DMPIEXEC=${MPIEXEC_EXECUTABLE}
                  -DDECK=${CMAKE_CURRENT_SOURCE_DIR}/regression/scabbing.xml
+                 -DNEWMARK_DECK=${CMAKE_CURRENT_SOURCE_DIR}/data/restart_newmark.xml
                  -DPYTHON=/usr/bin/python3 -DCOMPARE=${CMAKE_CURRENT_SOURCE_DIR}/compare_csv.py
                  -DWORK=${CMAKE_CURRENT_BINARY_DIR}/rebalancing
                  -P ${CMAKE_CURRENT_SOURCE_DIR}/cli_rebalancing.cmake)

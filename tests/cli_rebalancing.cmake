@@ -3,8 +3,10 @@
 # writes the same links.csv and tracked.csv, byte for byte, as the run that never repartitions,
 # the same sensors (reactions, summed over other ranks' rows, to round-off), and one fields.xdmf
 # series of the same steps whose files are all there. A checkpoint written after repartitions
-# restarts to the same results; on one rank nothing is repartitioned; a Static deck refuses it.
+# restarts to the same results, also where it repartitions at a step the first run did; Newmark
+# repartitioned agrees to round-off; on one rank nothing is repartitioned; Static refuses it.
 cmake_minimum_required(VERSION 3.21)
+include(${CMAKE_CURRENT_LIST_DIR}/fields_series.cmake)
 file(REMOVE_RECURSE "${WORK}")
 file(MAKE_DIRECTORY "${WORK}")
 set(ENV{OMPI_ALLOW_RUN_AS_ROOT} 1)
@@ -64,20 +66,7 @@ function(expect_plain_results what)
   if(different)
     message(FATAL_ERROR "${what}: sensors.csv differs from the plain run's: ${worst}")
   endif()
-  file(STRINGS "${WORK}/plain/fields.xdmf" plain_times REGEX "<Time Value")
-  file(STRINGS "${WORK}/${results}/fields.xdmf" times REGEX "<Time Value")
-  if(NOT plain_times STREQUAL times)
-    message(FATAL_ERROR "${what}: fields.xdmf lists other steps than the plain run's")
-  endif()
-  file(READ "${WORK}/${results}/fields.xdmf" xdmf)
-  string(REGEX MATCHALL ">[^<>:]+\\.h5:" references "${xdmf}")
-  list(REMOVE_DUPLICATES references)
-  foreach(reference IN LISTS references)
-    string(REGEX REPLACE "^>(.*):$" "\\1" h5 "${reference}")
-    if(NOT EXISTS "${WORK}/${results}/${h5}")
-      message(FATAL_ERROR "${what}: fields.xdmf points into ${h5}, which is not there")
-    endif()
-  endforeach()
+  expect_one_fields_series("${what}" "${WORK}/plain" "${WORK}/${results}")
 endfunction()
 
 run(${MPIEXEC} -n 2 --oversubscribe "${FRACSIM}" --xml=plain.xml --quiet)
@@ -116,6 +105,72 @@ if(NOT status EQUAL 0 OR NOT out MATCHES "restarting after step 2000 ")
   message(FATAL_ERROR "the restart from a checkpoint after repartitions failed: ${out}${err}")
 endif()
 expect_plain_results("restarted from a checkpoint after repartitions")
+
+# The same checkpoint restarted with windows of 100 steps and fields every 25: the restart
+# repartitions after step 2100, where the first run did too and where the file of the steps it
+# keeps (1800 to 2100) ends: its own steps get a file of their own, each step one group.
+string(REPLACE "name=\"Window\" type=\"int\" value=\"300\"" "name=\"Window\" type=\"int\" value=\"100\""
+       finer "${rebalanced}")
+string(REPLACE "name=\"Interval\" type=\"int\" value=\"125\"" "name=\"Interval\" type=\"int\" value=\"25\"/>
+    <Parameter name=\"Tracked Interval\" type=\"int\" value=\"125\""
+       finer "${finer}")
+file(WRITE "${WORK}/finer.xml" "${finer}")
+file(REMOVE_RECURSE "${WORK}/${results}")
+file(COPY "${WORK}/first/" DESTINATION "${WORK}/${results}")
+run(${MPIEXEC} -n 2 --oversubscribe "${FRACSIM}" --xml=finer.xml --quiet
+    --restart=${results}/checkpoint.h5)
+if(NOT status EQUAL 0 OR NOT out MATCHES "repartitioned after step 2100 "
+   OR NOT EXISTS "${WORK}/${results}/fields_until_step_2100_2.h5")
+  message(FATAL_ERROR "the restart did not repartition after step 2100 into a file of its own: ${out}${err}")
+endif()
+expect_one_fields_series("restarted, repartitioned where the first run did" "" "${WORK}/${results}")
+foreach(file links.csv tracked.csv)
+  execute_process(COMMAND ${CMAKE_COMMAND} -E compare_files "${WORK}/plain/${file}"
+                          "${WORK}/${results}/${file}" RESULT_VARIABLE different)
+  if(different)
+    message(FATAL_ERROR "restarted with finer windows: ${file} differs from the plain run's")
+  endif()
+endforeach()
+
+# Newmark (tests/data/restart_newmark.xml) repartitioned every 4 steps: its solves' inner
+# products are sums over the ranks' rows, so the displacements agree to round-off (the links
+# that break, byte for byte, on this deck), and the Newton iterations of every partition count.
+file(READ "${NEWMARK_DECK}" newmark)
+if(NOT newmark MATCHES "name=\"Directory\" type=\"string\" value=\"([^\"]+)\"")
+  message(FATAL_ERROR "the Newmark deck names no Output/Directory")
+endif()
+set(newmark_results "${CMAKE_MATCH_1}")
+file(WRITE "${WORK}/newmark.xml" "${newmark}")
+string(REGEX REPLACE "</ParameterList>[ \t\r\n]*$" "  <ParameterList name=\"Rebalancing\">
+    <Parameter name=\"Enabled\" type=\"bool\" value=\"true\"/>
+    <Parameter name=\"Window\" type=\"int\" value=\"4\"/>
+    <Parameter name=\"Imbalance Factor\" type=\"double\" value=\"1.0\"/>
+    <Parameter name=\"Least Gain\" type=\"double\" value=\"0.0\"/>
+  </ParameterList>
+</ParameterList>
+" newmark "${newmark}")
+file(WRITE "${WORK}/newmark_rebalanced.xml" "${newmark}")
+foreach(variant newmark newmark_rebalanced)
+  file(REMOVE_RECURSE "${WORK}/${newmark_results}")
+  run(${MPIEXEC} -n 2 --oversubscribe "${FRACSIM}" --xml=${variant}.xml --quiet)
+  string(REGEX MATCH "Newmark: [0-9]+ Newton iterations" iterations_${variant} "${out}")
+  if(NOT status EQUAL 0 OR NOT iterations_${variant})
+    message(FATAL_ERROR "the ${variant} run failed: ${out}${err}")
+  endif()
+  file(RENAME "${WORK}/${newmark_results}" "${WORK}/${variant}")
+endforeach()
+if(NOT out MATCHES "repartitioned after step"
+   OR NOT iterations_newmark STREQUAL iterations_newmark_rebalanced)
+  message(FATAL_ERROR "Newmark: no repartition, or \"${iterations_newmark_rebalanced}\" against \"${iterations_newmark}\": ${out}")
+endif()
+execute_process(COMMAND ${CMAKE_COMMAND} -E compare_files "${WORK}/newmark/links.csv"
+                        "${WORK}/newmark_rebalanced/links.csv" RESULT_VARIABLE different)
+execute_process(COMMAND ${PYTHON} ${COMPARE} "${WORK}/newmark/tracked.csv"
+                        "${WORK}/newmark_rebalanced/tracked.csv" 1e-12
+                RESULT_VARIABLE tracked_different OUTPUT_VARIABLE worst)
+if(different OR tracked_different)
+  message(FATAL_ERROR "Newmark repartitioned: links.csv differs, or tracked.csv beyond round-off: ${worst}")
+endif()
 
 # One rank has nothing to rebalance.
 file(REMOVE_RECURSE "${WORK}/${results}")

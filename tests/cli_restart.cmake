@@ -7,6 +7,7 @@
 # With MPIEXEC the periodic checkpoint is also restarted on 2 ranks: the same tracked
 # displacements and broken links. Bad restarts are refused with the option named.
 cmake_minimum_required(VERSION 3.21)
+include(${CMAKE_CURRENT_LIST_DIR}/fields_series.cmake)
 file(REMOVE_RECURSE "${WORK}")
 file(MAKE_DIRECTORY "${WORK}")
 set(ENV{OMPI_ALLOW_RUN_AS_ROOT} 1)
@@ -58,20 +59,7 @@ function(expect_same_histories what)
   expect_same_files("${what}" energy.csv tracked.csv sensors.csv links.csv)
   # fields.xdmf is one time series, the same steps as the uninterrupted run's, and every file it
   # points into is there.
-  file(STRINGS "${WORK}/full/fields.xdmf" full_times REGEX "<Time Value")
-  file(STRINGS "${WORK}/${results}/fields.xdmf" times REGEX "<Time Value")
-  if(NOT full_times STREQUAL times)
-    message(FATAL_ERROR "${what}: fields.xdmf lists other steps than the uninterrupted run's")
-  endif()
-  file(READ "${WORK}/${results}/fields.xdmf" xdmf)
-  string(REGEX MATCHALL ">[^<>:]+\\.h5:" references "${xdmf}")
-  list(REMOVE_DUPLICATES references)
-  foreach(reference IN LISTS references)
-    string(REGEX REPLACE "^>(.*):$" "\\1" h5 "${reference}")
-    if(NOT EXISTS "${WORK}/${results}/${h5}")
-      message(FATAL_ERROR "${what}: fields.xdmf points into ${h5}, which is not there")
-    endif()
-  endforeach()
+  expect_one_fields_series("${what}" "${WORK}/full" "${WORK}/${results}")
 endfunction()
 
 run("${FRACSIM}" --xml=deck.xml --quiet)

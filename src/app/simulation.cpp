@@ -95,8 +95,7 @@ int runParsedDeck(const Teuchos::ParameterList& deck, const std::string& deckNam
 
   // Every dynamic scheme writes checkpoints; a restart must fit the deck's scheme, lattice and
   // the lists that define the state. It is read whole before any folder is touched.
-  Stepper& stepper = *model.stepper;
-  const bool restartable = stepper.traits().restartable;
+  const bool restartable = model.stepper->traits().restartable;
   if (model.output.checkpointInterval > 0 && !restartable)
     throw InputError(kDeckRoot + "/Output/Checkpoint Interval: the " + model.time.type +
                      " scheme writes no checkpoints (its load steps are written whole)");
@@ -153,7 +152,7 @@ int runParsedDeck(const Teuchos::ParameterList& deck, const std::string& deckNam
                                    std::filesystem::copy_options::overwrite_existing);
       directory.sourceCarriedOver();
     }
-    const Checkpoint* resume = restart.get();
+    std::unique_ptr<const Checkpoint> resume = std::move(restart);
     std::unique_ptr<Repartition> repartition;
     for (;;) {
       RunContext run{model.time,
@@ -165,10 +164,11 @@ int runParsedDeck(const Teuchos::ParameterList& deck, const std::string& deckNam
                      *fracture,
                      log,
                      progress,
-                     resume,
+                     std::move(resume),
                      fingerprint,
                      &model.rebalancing,
-                     repartition != nullptr};
+                     repartition != nullptr,
+                     repartition ? repartition->cutSteps : 0};
       times.stop();
       auto next = TimeLoop(run, *model.stepper).run();
       if (!next)
@@ -177,12 +177,16 @@ int runParsedDeck(const Teuchos::ParameterList& deck, const std::string& deckNam
       times.start(RunTimes::SetUp);
       const double begun = times.elapsed();
       repartition = std::move(next);
+      // What reads the old partition goes first, before the new one takes its memory.
+      output.closeFields();
+      const long iterations = model.stepper->newtonIterations();
+      model.stepper.reset();
       partitionOnto(repartition->owner);
       output.repartition(system->ownedNodes(), system->ownedLinks(), repartition->state.step,
                          repartition->state.time, model.output.interval * repartition->state.dt);
       fracture = std::make_unique<FractureState>(model.fracture, model.lattice, *system);
       model.stepper = createStepper(model.deck.sublist("Time Integrator"));
-      resume = &repartition->state;
+      model.stepper->addEarlierIterations(iterations);
       if (root)
         log << "fracsim: repartitioned after step " << repartition->state.step
             << " (t = " << repartition->state.time << " s): the ranks' work over "
@@ -190,6 +194,7 @@ int runParsedDeck(const Teuchos::ParameterList& deck, const std::string& deckNam
             << " times balanced work; " << repartition->movedCells << " cells changed owner, for "
             << 100.0 * repartition->predictedGain << " % less work a step (in "
             << times.elapsed() - begun << " s)\n";
+      resume = std::make_unique<const Checkpoint>(std::move(repartition->state));
     }
     output.finish(fracture->broken(), fracture->breakTime());
     if (root && fracture->enabled())

@@ -13,6 +13,7 @@
 #include <filesystem>
 #include <fstream>
 #include <iterator>
+#include <set>
 
 namespace fracsim {
 
@@ -163,31 +164,50 @@ void RunOutput::Impl::carryFields(const std::string& previous, int untilStep, do
                                   double period) {
   namespace fs = std::filesystem;
   const fs::path from(previous);
-  if (!fs::exists(from / "fields.xdmf"))
-    return;
-  // The previous steps' own file is named by the step they end at; those of earlier restarts
-  // keep their names, so a chain of restarts is still one series. (A restart that failed
-  // before its first step has no steps of its own: its fields.h5 is not carried.)
-  const std::string ownCopy = "fields_until_step_" + std::to_string(untilStep) + ".h5";
-  const fs::path here = fs::path(outputDirectory.file("fields.h5")).parent_path();
-  const bool sameFolder = fs::equivalent(from, here);
+  // Rank 0 reads the series and every rank takes its text, so that all see the same steps and
+  // names whatever their file system's caches say.
   std::string xdmf;
-  {
+  long long length = -1;
+  if (rank == 0 && fs::exists(from / "fields.xdmf")) {
     std::ifstream in(from / "fields.xdmf");
     xdmf.assign(std::istreambuf_iterator<char>(in), std::istreambuf_iterator<char>());
+    length = static_cast<long long>(xdmf.size());
+  }
+  MPI_Bcast(&length, 1, MPI_LONG_LONG, 0, comm);
+  if (length > 0) {
+    xdmf.resize(static_cast<std::size_t>(length));
+    MPI_Bcast(xdmf.data(), static_cast<int>(length), MPI_CHAR, 0, comm);
   }
   bool usesOwn = false;
-  const std::string grids = continuedGrids(xdmf, until, period, ownCopy, usesOwn);
-  // Every rank has read the series before rank 0 moves its files.
-  MPI_Barrier(comm);
+  std::string grids = continuedGrids(xdmf, until, period, "fields.h5", usesOwn);
+  // The previous steps' own file is named by the step they end at, and the files of earlier
+  // restarts keep their names, so a chain of restarts is still one series; a name the kept
+  // steps already point into (a restart that repartitions at a step its first run did) gets a
+  // number. (A restart that failed before its first step has no steps of its own: its
+  // fields.h5 is not carried.)
+  std::set<std::string> kept;
+  static const std::string suffix = ".h5:";
+  for (std::size_t at = grids.find(suffix); at != std::string::npos;
+       at = grids.find(suffix, at + 1)) {
+    const std::size_t begin = grids.rfind('>', at);
+    if (begin != std::string::npos)
+      kept.insert(grids.substr(begin + 1, at + 3 - begin - 1));
+  }
+  const std::string stem = "fields_until_step_" + std::to_string(untilStep);
+  std::string ownCopy = stem + ".h5";
+  for (int k = 2; kept.count(ownCopy) != 0; ++k)
+    ownCopy = stem + "_" + std::to_string(k) + ".h5";
+  static const std::string own = ">fields.h5:";
+  for (std::size_t r = grids.find(own); r != std::string::npos; r = grids.find(own, r + 1))
+    grids.replace(r + 1, own.size() - 2, ownCopy);
   if (rank == 0) {
+    const fs::path here = fs::path(outputDirectory.file("fields.h5")).parent_path();
+    const bool sameFolder = fs::equivalent(from, here);
     if (!sameFolder)
-      for (const auto& entry : fs::directory_iterator(from)) {
-        const std::string name = entry.path().filename().string();
-        if (name.rfind("fields_until_step_", 0) == 0 && !(usesOwn && name == ownCopy))
-          fs::copy_file(entry.path(), outputDirectory.file(name),
+      for (const std::string& name : kept)
+        if (name != "fields.h5")
+          fs::copy_file(from / name, outputDirectory.file(name),
                         fs::copy_options::overwrite_existing);
-      }
     if (usesOwn && sameFolder)
       fs::rename(from / "fields.h5", outputDirectory.file(ownCopy));
     else if (usesOwn)
@@ -200,6 +220,10 @@ void RunOutput::Impl::carryFields(const std::string& previous, int untilStep, do
                                            outputDirectory.file("fields.xdmf"), lattice,
                                            *ownedNodes, *ownedLinks);
   fields->continueSeries(grids);
+}
+
+void RunOutput::closeFields() {
+  impl_->fields.reset();
 }
 
 void RunOutput::repartition(const std::vector<int>& ownedNodes, const std::vector<int>& ownedLinks,

@@ -13,7 +13,8 @@ Teuchos::ParameterList rebalancingValidParameters() {
   Teuchos::ParameterList list("Rebalancing");
   list.set("Enabled", false,
            "Whether a run on several ranks repartitions its cells when the ranks' own work "
-           "(link forces, solves, fracture and contact) drifts apart; the results do not change "
+           "(link forces, solves, fracture and contact) drifts apart: the same results, bit for "
+           "bit under central differences, to round-off under the implicit schemes "
            "(docs/parallel.md, \"Rebalancing\"). Dynamic schemes only");
   declareInt(list, "Window", 200,
              "Steps over which each rank's own work is measured; the ranks compare it at the end "
@@ -22,7 +23,7 @@ Teuchos::ParameterList rebalancingValidParameters() {
   declareDouble(list, "Imbalance Factor", 1.25,
                 "Over a window, the slowest rank's link work plus the slowest rank's contact work "
                 "(a step waits for each), over the mean of the ranks' own work, above which a new "
-                "partition is computed (1: at every window)",
+                "partition is computed (1: at every window not exactly balanced)",
                 closed(1.0, 1.0e6));
   declareDouble(list, "Least Gain", 0.05,
                 "The fraction of a step's work the new partition must save, as the cells' "

@@ -235,6 +235,9 @@ public:
 
   double stepTime(int step) const override { return step * dt_; }
 
+  long newtonIterations() const override { return totalIterations_; }
+  void addEarlierIterations(long iterations) override { totalIterations_ += iterations; }
+
   void finish(std::ostream& log, int steps, int cutSteps) const override {
     log << "fracsim: energy decaying: " << totalIterations_ << " Newton iterations in " << steps
         << " steps" << (cutSteps ? ", " + std::to_string(cutSteps) + " of them cut" : "")

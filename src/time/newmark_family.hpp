@@ -39,6 +39,8 @@ public:
   bool takeStep(int step, double start, double length, bool fieldStep) override;
   double stepTime(int step) const override { return step * dt_; }
   void finish(std::ostream& log, int steps, int cutSteps) const override;
+  long newtonIterations() const override { return totalIterations_; }
+  void addEarlierIterations(long iterations) override { totalIterations_ += iterations; }
 
 protected:
   NewmarkCoefficients coefficients_; ///< set by the derived class's readSettings()

@@ -30,6 +30,7 @@ const RebalanceSettings kNoRebalancing;
 
 TimeLoop::TimeLoop(RunContext& run, Stepper& stepper)
     : run_(run), stepper_(stepper), traits_(stepper.traits()), state_(run.system),
+      cutSteps_(run.earlierCutSteps),
       monitor_(run.rebalancing != nullptr ? *run.rebalancing : kNoRebalancing,
                run.system.mpiComm()) {}
 
@@ -40,6 +41,7 @@ std::unique_ptr<Repartition> TimeLoop::run() {
   if (run_.restart) {
     first = restoreShared(*run_.restart);
     stepper_.restore(*run_.restart);
+    run_.restart.reset();
   }
   stepper_.start(first);
   if (first == 0) {
@@ -122,6 +124,7 @@ std::unique_ptr<Repartition> TimeLoop::repartition(int step, double t) const {
   if (next->movedCells == 0 || next->predictedGain < monitor_.settings().leastGain)
     return nullptr;
   next->state = currentState(step, t);
+  next->cutSteps = cutSteps_;
   next->imbalance = monitor_.lastImbalance();
   next->windowSteps = monitor_.lastWindowSteps();
   return next;

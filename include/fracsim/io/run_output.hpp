@@ -61,17 +61,20 @@ public:
   /// Starts from the outputs of the run a restart continues, in `previous`, up to step
   /// `untilStep` at time `until` [s]: its energy, tracked, sensor and force-displacement rows at
   /// the output steps (every `fieldPeriod` and `trackedPeriod` seconds), its crack pictures, and
-  /// its fields: its fields.h5 becomes fields_until_step_<untilStep>.h5 (with the files of earlier
-  /// restarts beside it), and fields.xdmf lists its output steps before this run's (rank 0
-  /// copies; collective).
+  /// its fields: its fields.h5 becomes fields_until_step_<untilStep>.h5 (numbered _2, _3, ...
+  /// when the steps kept already point into a file of that name), with the files of earlier
+  /// restarts those steps point into beside it, and fields.xdmf lists its output steps before
+  /// this run's (rank 0 copies; collective).
   void continueFrom(const std::string& previous, int untilStep, double until, double fieldPeriod,
                     double trackedPeriod);
 
-  /// Goes on with the nodes and links a repartition gave this rank (which must outlive it, as
-  /// the first ones), after step `untilStep` at time `until` [s]: fields.h5 becomes
-  /// fields_until_step_<untilStep>.h5 and a new fields.h5 takes the new owners' rows, one
-  /// series in fields.xdmf (the output steps every `fieldPeriod` seconds), as a restart on
-  /// them would have it; the histories go on in their files (collective).
+  /// Closes fields.h5 (collective): before a repartition takes away the owned lists it reads.
+  void closeFields();
+  /// Goes on with the nodes and links a repartition gave this rank (which must outlive it or
+  /// the next repartition), after step `untilStep` at time `until` [s]: the steps of fields.h5,
+  /// if it holds any, move to fields_until_step_<untilStep>.h5 and a new fields.h5 takes the new
+  /// owners' rows, one series in fields.xdmf (the output steps every `fieldPeriod` seconds), as
+  /// a restart on them would have it; the histories go on in their files (collective).
   void repartition(const std::vector<int>& ownedNodes, const std::vector<int>& ownedLinks,
                    int untilStep, double until, double fieldPeriod);
   /// The path of file `name` in the run's results folder.

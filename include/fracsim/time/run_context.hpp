@@ -7,6 +7,7 @@
 #include "fracsim/parallel/tpetra_types.hpp"
 
 #include <iosfwd>
+#include <memory>
 #include <vector>
 
 namespace fracsim {
@@ -30,10 +31,12 @@ struct RunContext {
   const OutputSettings& output;
   LinkSystem& system;
   RunOutput& outputs;
-  FractureState& fracture;             ///< broken links; schemes break links through it
-  std::ostream& log;                   ///< what the run does, line by line (rank 0 writes)
-  Progress& progress;                  ///< steps taken, on standard error
-  const Checkpoint* restart = nullptr; ///< the state to continue from (--restart), or null
+  FractureState& fracture; ///< broken links; schemes break links through it
+  std::ostream& log;       ///< what the run does, line by line (rank 0 writes)
+  Progress& progress;      ///< steps taken, on standard error
+  /// The state to continue from (--restart, or a repartition), or null; the loop drops it once
+  /// taken (it holds the whole lattice's state on every rank).
+  std::unique_ptr<const Checkpoint> restart;
   /// What in the deck defines the state, written into every checkpoint (deckFingerprint).
   std::vector<ListFingerprint> deckFingerprint;
   /// When the run repartitions its cells (null: never).
@@ -41,6 +44,8 @@ struct RunContext {
   /// Whether `restart` is this run's own state on its previous partition (a repartition): the
   /// run goes on without announcing its plan again.
   bool repartitioned = false;
+  /// Steps taken in sub-steps before a repartition, which the run's summary counts too.
+  int earlierCutSteps = 0;
 };
 
 /// The state of the owned dofs that every scheme advances and the time loop writes, checks and

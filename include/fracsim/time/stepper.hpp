@@ -80,6 +80,11 @@ public:
   /// Writes what the run of `steps` steps, `cutSteps` of them cut, did as a whole (Newton
   /// iterations, ...) on `log`; called on rank 0 only.
   virtual void finish(std::ostream& /*log*/, int /*steps*/, int /*cutSteps*/) const {}
+  /// The Newton iterations taken so far (the implicit schemes; 0 for the others).
+  virtual long newtonIterations() const { return 0; }
+  /// Counts `iterations` taken by the stepper this one takes over from (a repartition), so that
+  /// finish() reports the whole run.
+  virtual void addEarlierIterations(long /*iterations*/) {}
 };
 
 } // namespace fracsim

@@ -23,6 +23,7 @@ struct Repartition {
   int windowSteps = 0;        ///< the steps of that window
   int movedCells = 0;         ///< cells whose owner changes
   double predictedGain = 0.0; ///< the fraction of a step's work the weights say it saves
+  int cutSteps = 0;           ///< steps taken in sub-steps until then
 };
 
 /// Runs a stepper from t = 0 (or a checkpoint) to Final Time.
@@ -79,7 +80,8 @@ private:
   /// when `withCounts`.
   RankWork ownWork(bool withCounts) const;
   /// After step `step` at time t, at the end of a Rebalancing window whose work drifted apart:
-  /// the state and the new owners, or null when the weights give the same owners (collective).
+  /// the state and the new owners, or null when the weights give the same owners or save less
+  /// than Least Gain (collective).
   std::unique_ptr<Repartition> repartition(int step, double t) const;
 
   RunContext& run_;

@@ -1,0 +1,30 @@
+# Included by the command-line tests whose runs write their fields in several files (restarts,
+# repartitions): expect_one_fields_series(WHAT REFERENCE RESULTS) fails naming WHAT unless every
+# step of RESULTS/fields.xdmf points into a file of RESULTS and a group of it no other step
+# points into, and (REFERENCE not empty) the steps are those of REFERENCE/fields.xdmf.
+function(expect_one_fields_series what reference results)
+  if(reference)
+    file(STRINGS "${reference}/fields.xdmf" reference_times REGEX "<Time Value")
+    file(STRINGS "${results}/fields.xdmf" times REGEX "<Time Value")
+    if(NOT reference_times STREQUAL times)
+      message(FATAL_ERROR "${what}: fields.xdmf lists other steps than ${reference}/fields.xdmf")
+    endif()
+  endif()
+  file(READ "${results}/fields.xdmf" xdmf)
+  string(REGEX MATCHALL ">[^<>:]+\\.h5:" references "${xdmf}")
+  list(REMOVE_DUPLICATES references)
+  foreach(h5_reference IN LISTS references)
+    string(REGEX REPLACE "^>(.*):$" "\\1" h5 "${h5_reference}")
+    if(NOT EXISTS "${results}/${h5}")
+      message(FATAL_ERROR "${what}: fields.xdmf points into ${h5}, which is not there")
+    endif()
+  endforeach()
+  # One cell displacement per step: two steps in one group would be one step shown twice.
+  string(REGEX MATCHALL ">[^<>:]+\\.h5:/step_[0-9]+/vertex_displacement<" groups "${xdmf}")
+  list(LENGTH groups steps)
+  list(REMOVE_DUPLICATES groups)
+  list(LENGTH groups distinct)
+  if(NOT steps EQUAL distinct)
+    message(FATAL_ERROR "${what}: ${steps} steps of fields.xdmf point into ${distinct} groups")
+  endif()
+endfunction()
