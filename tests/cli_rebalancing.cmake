@@ -7,6 +7,26 @@
 # repartitioned agrees to round-off; on one rank nothing is repartitioned; Static refuses it.
 cmake_minimum_required(VERSION 3.21)
 include(${CMAKE_CURRENT_LIST_DIR}/fields_series.cmake)
+include(${CMAKE_CURRENT_LIST_DIR}/run_in_work.cmake)
+# Sets `directory` to the Output/Directory of the deck text `deck`.
+function(results_folder_of directory deck)
+  if(NOT deck MATCHES "name=\"Directory\" type=\"string\" value=\"([^\"]+)\"")
+    message(FATAL_ERROR "the deck names no Output/Directory")
+  endif()
+  set(${directory} "${CMAKE_MATCH_1}" PARENT_SCOPE)
+endfunction()
+# Sets `result` to the deck text `deck` repartitioned at every window of `window` steps.
+function(with_rebalancing result deck window)
+  string(REGEX REPLACE "</ParameterList>[ \t\r\n]*$" "  <ParameterList name=\"Rebalancing\">
+    <Parameter name=\"Enabled\" type=\"bool\" value=\"true\"/>
+    <Parameter name=\"Window\" type=\"int\" value=\"${window}\"/>
+    <Parameter name=\"Imbalance Factor\" type=\"double\" value=\"1.0\"/>
+    <Parameter name=\"Least Gain\" type=\"double\" value=\"0.0\"/>
+  </ParameterList>
+</ParameterList>
+" text "${deck}")
+  set(${result} "${text}" PARENT_SCOPE)
+endfunction()
 file(REMOVE_RECURSE "${WORK}")
 file(MAKE_DIRECTORY "${WORK}")
 set(ENV{OMPI_ALLOW_RUN_AS_ROOT} 1)
@@ -29,30 +49,13 @@ string(REPLACE "<ParameterList name=\"Output\">" "<ParameterList name=\"Output\"
         <Parameter name=\"Point\" type=\"Array(double)\" value=\"{0.2, 0.001}\"/></ParameterList>
       <ParameterList name=\"cracks\"><Parameter name=\"Type\" type=\"string\" value=\"Cracks\"/></ParameterList>
     </ParameterList>" deck "${deck}")
-if(NOT deck MATCHES "name=\"Directory\" type=\"string\" value=\"([^\"]+)\"")
-  message(FATAL_ERROR "the deck names no Output/Directory")
-endif()
-set(results "${CMAKE_MATCH_1}")
+results_folder_of(results "${deck}")
 file(WRITE "${WORK}/plain.xml" "${deck}")
-string(REGEX REPLACE "</ParameterList>[ \t\r\n]*$" "  <ParameterList name=\"Rebalancing\">
-    <Parameter name=\"Enabled\" type=\"bool\" value=\"true\"/>
-    <Parameter name=\"Window\" type=\"int\" value=\"300\"/>
-    <Parameter name=\"Imbalance Factor\" type=\"double\" value=\"1.0\"/>
-    <Parameter name=\"Least Gain\" type=\"double\" value=\"0.0\"/>
-  </ParameterList>
-</ParameterList>
-" rebalanced "${deck}")
+with_rebalancing(rebalanced "${deck}" 300)
 file(WRITE "${WORK}/rebalanced.xml" "${rebalanced}")
 
-function(run)
-  execute_process(COMMAND ${ARGN} WORKING_DIRECTORY "${WORK}" RESULT_VARIABLE status
-                  OUTPUT_VARIABLE out ERROR_VARIABLE err)
-  set(status "${status}" PARENT_SCOPE)
-  set(out "${out}" PARENT_SCOPE)
-  set(err "${err}" PARENT_SCOPE)
-endfunction()
-# Fails naming `what` unless the results match the plain run's (in WORK/plain).
-function(expect_plain_results what)
+# Fails naming `what` unless links.csv and tracked.csv are the plain run's (in WORK/plain).
+function(expect_plain_links_and_tracked what)
   foreach(file links.csv tracked.csv)
     execute_process(COMMAND ${CMAKE_COMMAND} -E compare_files "${WORK}/plain/${file}"
                             "${WORK}/${results}/${file}" RESULT_VARIABLE different)
@@ -60,6 +63,10 @@ function(expect_plain_results what)
       message(FATAL_ERROR "${what}: ${file} differs from the run that never repartitions")
     endif()
   endforeach()
+endfunction()
+# Fails naming `what` unless the results match the plain run's, the fields series included.
+function(expect_plain_results what)
+  expect_plain_links_and_tracked("${what}")
   execute_process(COMMAND ${PYTHON} ${COMPARE} "${WORK}/plain/sensors.csv"
                           "${WORK}/${results}/sensors.csv" 1e-12
                   RESULT_VARIABLE different OUTPUT_VARIABLE worst)
@@ -124,31 +131,15 @@ if(NOT status EQUAL 0 OR NOT out MATCHES "repartitioned after step 2100 "
   message(FATAL_ERROR "the restart did not repartition after step 2100 into a file of its own: ${out}${err}")
 endif()
 expect_one_fields_series("restarted, repartitioned where the first run did" "" "${WORK}/${results}")
-foreach(file links.csv tracked.csv)
-  execute_process(COMMAND ${CMAKE_COMMAND} -E compare_files "${WORK}/plain/${file}"
-                          "${WORK}/${results}/${file}" RESULT_VARIABLE different)
-  if(different)
-    message(FATAL_ERROR "restarted with finer windows: ${file} differs from the plain run's")
-  endif()
-endforeach()
+expect_plain_links_and_tracked("restarted with finer windows")
 
 # Newmark (tests/data/restart_newmark.xml) repartitioned every 4 steps: its solves' inner
 # products are sums over the ranks' rows, so the displacements agree to round-off (the links
 # that break, byte for byte, on this deck), and the Newton iterations of every partition count.
 file(READ "${NEWMARK_DECK}" newmark)
-if(NOT newmark MATCHES "name=\"Directory\" type=\"string\" value=\"([^\"]+)\"")
-  message(FATAL_ERROR "the Newmark deck names no Output/Directory")
-endif()
-set(newmark_results "${CMAKE_MATCH_1}")
+results_folder_of(newmark_results "${newmark}")
 file(WRITE "${WORK}/newmark.xml" "${newmark}")
-string(REGEX REPLACE "</ParameterList>[ \t\r\n]*$" "  <ParameterList name=\"Rebalancing\">
-    <Parameter name=\"Enabled\" type=\"bool\" value=\"true\"/>
-    <Parameter name=\"Window\" type=\"int\" value=\"4\"/>
-    <Parameter name=\"Imbalance Factor\" type=\"double\" value=\"1.0\"/>
-    <Parameter name=\"Least Gain\" type=\"double\" value=\"0.0\"/>
-  </ParameterList>
-</ParameterList>
-" newmark "${newmark}")
+with_rebalancing(newmark "${newmark}" 4)
 file(WRITE "${WORK}/newmark_rebalanced.xml" "${newmark}")
 foreach(variant newmark newmark_rebalanced)
   file(REMOVE_RECURSE "${WORK}/${newmark_results}")
@@ -178,13 +169,7 @@ run("${FRACSIM}" --xml=rebalanced.xml --quiet)
 if(NOT status EQUAL 0 OR out MATCHES "repartitioned")
   message(FATAL_ERROR "one rank repartitioned, or failed: ${out}${err}")
 endif()
-foreach(file links.csv tracked.csv)
-  execute_process(COMMAND ${CMAKE_COMMAND} -E compare_files "${WORK}/plain/${file}"
-                          "${WORK}/${results}/${file}" RESULT_VARIABLE different)
-  if(different)
-    message(FATAL_ERROR "one rank with rebalancing on: ${file} differs from 2 ranks without")
-  endif()
-endforeach()
+expect_plain_links_and_tracked("one rank with rebalancing on, against 2 ranks without")
 
 # A scheme that does not restart cannot repartition: the parameter is named.
 file(REMOVE_RECURSE "${WORK}/${results}")

@@ -8,6 +8,7 @@
 # displacements and broken links. Bad restarts are refused with the option named.
 cmake_minimum_required(VERSION 3.21)
 include(${CMAKE_CURRENT_LIST_DIR}/fields_series.cmake)
+include(${CMAKE_CURRENT_LIST_DIR}/run_in_work.cmake)
 file(REMOVE_RECURSE "${WORK}")
 file(MAKE_DIRECTORY "${WORK}")
 set(ENV{OMPI_ALLOW_RUN_AS_ROOT} 1)
@@ -38,13 +39,6 @@ if(NOT deck MATCHES "name=\"Directory\" type=\"string\" value=\"([^\"]+)\"")
 endif()
 set(results "${CMAKE_MATCH_1}")
 file(WRITE "${WORK}/deck.xml" "${deck}")
-function(run)
-  execute_process(COMMAND ${ARGN} WORKING_DIRECTORY "${WORK}" RESULT_VARIABLE status
-                  OUTPUT_VARIABLE out ERROR_VARIABLE err)
-  set(status "${status}" PARENT_SCOPE)
-  set(out "${out}" PARENT_SCOPE)
-  set(err "${err}" PARENT_SCOPE)
-endfunction()
 # Fails naming `what` unless each of the files is byte for byte the uninterrupted run's.
 function(expect_same_files what)
   foreach(file ${ARGN})
