@@ -90,30 +90,22 @@ struct RunOutput::Impl {
 namespace {
 
 /// The <Grid> elements of the steps of a previous fields.xdmf that a restart at time `until`
-/// continues (isContinuedOutput), their fields.h5 references turned to `h5Copy`; `usesOwn`
-/// tells whether any step was in that fields.h5 (rather than in the files of earlier restarts).
-std::string continuedGrids(const std::string& xdmf, double until, double period,
-                           const std::string& h5Copy, bool& usesOwn) {
-  usesOwn = false;
+/// continues (isContinuedOutput), as they are.
+std::string continuedGrids(const std::string& xdmf, double until, double period) {
   static const std::string open = "   <Grid Name=\"step ", close = "\n   </Grid>\n",
-                           time = "<Time Value=\"", reference = ">fields.h5:";
+                           time = "<Time Value=\"";
   std::string grids;
   for (std::size_t at = xdmf.find(open); at != std::string::npos; at = xdmf.find(open, at)) {
     const std::size_t end = xdmf.find(close, at);
     if (end == std::string::npos)
       break;
-    std::string grid = xdmf.substr(at, end + close.size() - at);
+    const std::size_t begin = at;
     at = end + close.size();
-    const std::size_t t = grid.find(time);
-    if (t == std::string::npos ||
-        !isContinuedOutput(std::strtod(grid.c_str() + t + time.size(), nullptr), until, period))
+    const std::size_t t = xdmf.find(time, begin);
+    if (t == std::string::npos || t > end ||
+        !isContinuedOutput(std::strtod(xdmf.c_str() + t + time.size(), nullptr), until, period))
       continue;
-    for (std::size_t r = grid.find(reference); r != std::string::npos;
-         r = grid.find(reference, r + 1)) {
-      grid.replace(r + 1, reference.size() - 2, h5Copy);
-      usesOwn = true;
-    }
-    grids += grid;
+    grids.append(xdmf, begin, at - begin);
   }
   return grids;
 }
@@ -178,8 +170,7 @@ void RunOutput::Impl::carryFields(const std::string& previous, int untilStep, do
     xdmf.resize(static_cast<std::size_t>(length));
     MPI_Bcast(xdmf.data(), static_cast<int>(length), MPI_CHAR, 0, comm);
   }
-  bool usesOwn = false;
-  std::string grids = continuedGrids(xdmf, until, period, "fields.h5", usesOwn);
+  std::string grids = continuedGrids(xdmf, until, period);
   // The previous steps' own file is named by the step they end at, and the files of earlier
   // restarts keep their names, so a chain of restarts is still one series; a name the kept
   // steps already point into (a restart that repartitions at a step its first run did) gets a
@@ -193,6 +184,7 @@ void RunOutput::Impl::carryFields(const std::string& previous, int untilStep, do
     if (begin != std::string::npos)
       kept.insert(grids.substr(begin + 1, at + 3 - begin - 1));
   }
+  const bool usesOwn = kept.count("fields.h5") != 0;
   const std::string stem = "fields_until_step_" + std::to_string(untilStep);
   std::string ownCopy = stem + ".h5";
   for (int k = 2; kept.count(ownCopy) != 0; ++k)

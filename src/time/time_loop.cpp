@@ -95,7 +95,7 @@ RankWork TimeLoop::ownWork(bool withCounts) const {
     if (!broken[static_cast<std::size_t>(k)])
       work.links += 1.0;
   if (const ContactSystem* contact = run_.system.contact())
-    work.touching = contact->numEvaluatedPairs();
+    work.touching = contact->touchingPairsHere();
   return work;
 }
 

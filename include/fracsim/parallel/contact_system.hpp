@@ -101,8 +101,8 @@ public:
   /// the others' within the search distance of them at the last listing (its halo).
   int numViewedCells() const { return static_cast<int>(surface_.size()); }
   /// Touching pairs this rank evaluated at the last addForce() (a pair between two ranks' cells
-  /// is evaluated on both).
-  int numEvaluatedPairs() const { return static_cast<int>(pairs_.size()); }
+  /// is evaluated on both; addForce() returns the count over all ranks, each pair once).
+  int touchingPairsHere() const { return static_cast<int>(pairs_.size()); }
   /// Adds 1 at each owned cell of every touching pair of the last addForce() (`perNode` has one
   /// count per global node): contact's share of a repartition's weights.
   void countTouchingPairs(std::vector<int>& perNode) const;
